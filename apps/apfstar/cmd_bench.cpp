@@ -87,6 +87,9 @@ void print_progress(const BenchProgress& p) {
 int run(const Options& o) {
   BenchOptions bench;
   if (!o.planners.empty()) bench.planners = split_commas(o.planners);
+  if (o.repeats < 1 || o.repeats > 10000) {
+    throw InputError("--repeats: must be between 1 and 10000, got " + std::to_string(o.repeats));
+  }
   bench.repeats = o.repeats;
   if (o.time_option->count() > 0) bench.time_limit_s = o.time_limit_s;
   for (const std::string& kv : o.settings) {

@@ -30,8 +30,16 @@ struct Options {
 enum class Kind { kReport, kPathCsv, kScenario };
 
 std::string read_text(const std::string& file) {
+  std::error_code ec;
+  if (fs::is_directory(file, ec)) throw InputError(file + ": is a folder, not a file");
   std::ifstream in(file, std::ios::binary);
   if (!in) throw InputError(file + ": cannot read the file (does it exist?)");
+  // The readers' limit (src/io/yaml_fields.hpp, docs/errors.md E-LIM-01), checked before reading.
+  constexpr std::uintmax_t kMaxBytes = std::uintmax_t{64} << 20;
+  if (const std::uintmax_t size = fs::file_size(file, ec); !ec && size > kMaxBytes) {
+    throw InputError(file + ": the file is " + std::to_string(size >> 20) +
+                     " MiB, more than the limit of 64 MiB for an input file");
+  }
   std::ostringstream s;
   s << in.rdbuf();
   return s.str();

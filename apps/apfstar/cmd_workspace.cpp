@@ -30,6 +30,8 @@ struct Options {
 };
 
 constexpr std::int64_t kMaxSamples = 2'000'000'000;
+/// Points written to workspace.csv at most (about 37 bytes each: 370 MB).
+constexpr std::int64_t kMaxCsvPoints = 10'000'000;
 
 void append_number(std::string& line, double v) {
   char buf[32];
@@ -42,7 +44,10 @@ int run(const Options& o) {
     throw InputError("--samples: must be between 1 and " + std::to_string(kMaxSamples) + ", got " +
                      std::to_string(o.samples));
   }
-  if (o.csv_max < 0) throw InputError("--csv-max: must be 0 or more");
+  if (o.csv_max < 0 || o.csv_max > kMaxCsvPoints) {
+    throw InputError("--csv-max: must be between 0 and " + std::to_string(kMaxCsvPoints) + ", got " +
+                     std::to_string(o.csv_max));
+  }
   const Robot robot = load_robot(o.robot);
   if (!o.view.empty() && !view_page_available()) (void)render_workspace_html(robot, {}, 0);  // says why
   ensure_directory(o.out);

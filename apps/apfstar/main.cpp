@@ -59,5 +59,9 @@ int main(int argc, char** argv) {
   } catch (const std::bad_alloc&) {
     std::cerr << "apfstar: error: out of memory\n";
     return kExitBadInput;
+  } catch (const std::exception& e) {
+    // A last line of defence: never an abort (docs/errors.md, "Internal errors").
+    std::cerr << "apfstar: error: internal error: " << e.what() << "\n";
+    return kExitBadInput;
   }
 }

@@ -15,7 +15,7 @@ namespace {
 using io::Field;
 
 constexpr std::size_t kMaxObstacles = 10000;
-constexpr std::size_t kMaxPointsPerObstacle = 1'000'000;
+constexpr std::size_t kMaxPointsPerObstacle = 100'000;
 
 ConfigSpec config(const Field& f) {
   f.only_keys({"joints", "joints_deg", "position", "orientation"});

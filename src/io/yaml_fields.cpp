@@ -1,6 +1,7 @@
 #include "yaml_fields.hpp"
 
 #include <cmath>
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 
@@ -120,7 +121,20 @@ std::vector<double> Field::numbers(std::size_t expected_count) const {
   return out;
 }
 
+namespace {
+std::string mib(std::uintmax_t bytes) {
+  std::ostringstream s;
+  s.precision(3);
+  s << static_cast<double>(bytes) / (1024.0 * 1024.0) << " MiB";
+  return s.str();
+}
+}  // namespace
+
 Field parse_yaml_text(const std::string& text, const std::string& name) {
+  if (text.size() > kMaxYamlBytes) {
+    throw InputError(name + ": " + mib(text.size()) + " of YAML or JSON, more than the limit of " +
+                     mib(kMaxYamlBytes));
+  }
   YAML::Node root;
   try {
     root = YAML::Load(text);
@@ -134,12 +148,27 @@ Field parse_yaml_text(const std::string& text, const std::string& name) {
 }
 
 std::string read_text_file(const std::string& file) {
+  std::error_code ec;
+  if (std::filesystem::is_directory(file, ec)) throw InputError(file + ": is a folder, not a file");
   std::ifstream in(file, std::ios::binary);
   if (!in) throw InputError(file + ": cannot open the file for reading");
-  std::ostringstream ss;
-  ss << in.rdbuf();
+  // Refuse absurd sizes before reading (bounded memory); a pipe or device reports no size.
+  const std::uintmax_t size = std::filesystem::file_size(file, ec);
+  if (!ec && size > kMaxInputFileBytes) {
+    throw InputError(file + ": the file is " + mib(size) + ", more than the limit of " +
+                     mib(kMaxInputFileBytes) + " for an input file");
+  }
+  std::string text;
+  char buf[1 << 16];
+  while (in.read(buf, sizeof buf) || in.gcount() > 0) {
+    text.append(buf, static_cast<std::size_t>(in.gcount()));
+    if (text.size() > kMaxInputFileBytes) {
+      throw InputError(file + ": more than the limit of " + mib(kMaxInputFileBytes) +
+                       " for an input file");
+    }
+  }
   if (in.bad()) throw InputError(file + ": error while reading the file");
-  return ss.str();
+  return text;
 }
 
 Field load_yaml_file(const std::string& file) { return parse_yaml_text(read_text_file(file), file); }

@@ -67,7 +67,12 @@ auto guard_yaml(const std::string& name, F&& read) -> decltype(read()) {
   }
 }
 
-/// The whole file as text; unreadable files raise InputError naming the file.
+/// Largest file any reader accepts (checked before reading, and while reading a pipe).
+inline constexpr std::size_t kMaxInputFileBytes = std::size_t{64} << 20;
+/// Largest YAML or JSON text parsed (yaml-cpp holds ~90 bytes per byte of text).
+inline constexpr std::size_t kMaxYamlBytes = std::size_t{16} << 20;
+
+/// The whole file as text; unreadable, absent, folder or oversized files raise InputError.
 [[nodiscard]] std::string read_text_file(const std::string& file);
 /// Parses a whole YAML (or JSON) file; unreadable or malformed files raise InputError.
 [[nodiscard]] Field load_yaml_file(const std::string& file);

@@ -1,5 +1,7 @@
 // Output files appear whole or not at all: written to a temporary file beside the target,
-// flushed, then renamed into place. An interrupted or failed run leaves no half-written file.
+// flushed, then renamed into place. An interrupted or failed run leaves no half-written file:
+// SIGINT, SIGTERM and SIGHUP remove the temporary files being written before the process dies;
+// after SIGKILL a "<path>.tmp.<pid>" may remain, never a half-written <path>.
 #pragma once
 
 #include <fstream>
@@ -25,6 +27,7 @@ class AtomicFile {
   std::string temp_path_;
   std::ofstream out_;
   bool committed_ = false;
+  int slot_ = -1;  ///< in the table of temporary files removed on SIGINT/SIGTERM/SIGHUP
 };
 
 /// Writes `text` to `path` atomically.
