@@ -1,0 +1,358 @@
+// The catalogue of bad inputs (docs/errors.md): one case per entry, each run through the real
+// binary: the exit status, the message's shape on stderr, and nothing written to --out. A last
+// test parses docs/errors.md so that the catalogue and these cases cannot drift apart.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <functional>
+#include <map>
+#include <regex>
+#include <set>
+
+#include "cli/cli_support.hpp"
+#include "test_support.hpp"
+
+namespace apfstar {
+namespace {
+
+namespace fs = std::filesystem;
+using test::run_apfstar;
+
+struct Case {
+  std::string id;
+  /// Files written to the case's folder first: name -> content.
+  std::vector<std::pair<std::string, std::function<std::string()>>> files;
+  /// Arguments; {d} is the case's folder, {out} an output folder that must stay absent,
+  /// {src} the source tree.
+  std::string args;
+  int status;
+  /// Regular expressions stderr must contain (std::regex_search).
+  std::vector<std::string> patterns;
+  /// Our own messages are one line "apfstar: error: ..."; CLI11's usage errors are two.
+  bool one_line = true;
+};
+
+std::function<std::string()> text(std::string t) {
+  return [t = std::move(t)] { return t; };
+}
+
+const std::string kStart = "start: {joints_deg: [0, 0, 0, 0, 0, 0]}\n";
+const std::string kGoal = "goal: {joints_deg: [30, 10, 0, 0, 0, 0]}\n";
+const std::string kOk = kStart + kGoal + "obstacles:\n  - {center: [0.5, 0.3, 0.5], radius: 0.05}\n";
+/// A scenario file with `extra` appended (keys after start and goal).
+std::function<std::string()> scenario(const std::string& extra) { return text(kStart + kGoal + extra); }
+
+std::string csv_rows(std::size_t rows, const std::string& row) {
+  std::string s = "q1,q2,q3,q4,q5,q6\n";
+  s.reserve(s.size() + rows * row.size());
+  for (std::size_t i = 0; i < rows; ++i) s += row;
+  return s;
+}
+
+const std::string kPlan = "plan {d}/s.yaml --no-view --out {out}";
+
+std::vector<Case> cases() {
+  const std::string exp2 = "{src}/scenarios/paper-experiment-2.yaml";
+  return {
+      // ---- files
+      {"E-FILE-01", {}, "plan {d}/absent.yaml --out {out}", 2, {"absent.yaml: cannot open the file for reading"}},
+      {"E-FILE-02", {}, "plan {d} --out {out}", 2, {": is a folder, not a file"}},
+      {"E-FILE-03", {{"s.yaml", text("start: [0, 0\ngoal: {")}}, kPlan, 2,
+       {"s.yaml: not valid YAML or JSON \\(line [0-9]+\\): "}},
+      {"E-FILE-04", {{"s.yaml", text("- just\n- a list\n")}}, kPlan, 2,
+       {"s.yaml: \\(top level\\) \\(line 1\\): expected a mapping at the top level"}},
+      {"E-FILE-05", {{"s.yaml", text("")}}, kPlan, 2, {"s.yaml: .*expected a mapping at the top level"}},
+      // ---- scenario keys and values
+      {"E-SCN-01", {{"s.yaml", text(kOk + "obstacle: []\n")}}, kPlan, 2,
+       {"s.yaml: obstacle \\(line 5\\): unknown key 'obstacle' \\(allowed: robot, start, goal, obstacles,"}},
+      {"E-SCN-02", {{"s.yaml", text(kGoal)}}, kPlan, 2, {"s.yaml: \\(top level\\) \\(line 1\\): missing required key 'start'"}},
+      {"E-SCN-03", {{"s.yaml", text("start: {joints_deg: [0, 0, abc, 0, 0, 0]}\n" + kGoal)}}, kPlan, 2,
+       {"s.yaml: start.joints_deg\\[2\\] \\(line 1\\): 'abc' is not a number"}},
+      {"E-SCN-04", {{"s.yaml", text("start: {joints_deg: 7}\n" + kGoal)}}, kPlan, 2,
+       {"s.yaml: start.joints_deg \\(line 1\\): expected a list of 6 numbers"}},
+      {"E-SCN-05", {{"s.yaml", text("start: {joints_deg: [0, .nan, 0, 0, 0, 0]}\n" + kGoal)}}, kPlan, 2,
+       {"s.yaml: start.joints_deg\\[1\\] \\(line 1\\): '.nan' is not a finite number"}},
+      {"E-SCN-06", {{"s.yaml", scenario("obstacles:\n  - {center: [0.5, 0.3], radius: 0.05}\n")}}, kPlan, 2,
+       {"s.yaml: obstacles\\[0\\].center \\(line 4\\): expected 3 numbers, got 2"}},
+      {"E-SCN-07", {{"s.yaml", text("start: {joints_deg: [0, 0, 0, 0, 0, 0], position: [0.3, 0, 0.5]}\n" + kGoal)}},
+       kPlan, 2, {"s.yaml: start \\(line 1\\): give exactly one of 'joints' \\(radians\\), 'joints_deg' or 'position'"}},
+      {"E-SCN-08", {{"s.yaml", text(kStart + "goal: {joints_deg: [30, 10, 0, 0, 0, 0], orientation: [1, 0, 0, 0]}\n")}},
+       kPlan, 2, {"s.yaml: goal \\(line 2\\): 'orientation' goes with 'position' only"}},
+      {"E-SCN-09", {{"s.yaml", text(kStart + "goal: {position: [0.3, 0, 0.5], orientation: [0, 0, 0, 0]}\n")}}, kPlan,
+       2, {"s.yaml: goal.orientation \\(line 2\\): the quaternion \\[w, x, y, z\\] has zero length"}},
+      {"E-SCN-10", {{"s.yaml", scenario("obstacles:\n  - {center: [0.5, 0.3, 0.5], radius: -0.1}\n")}}, kPlan, 2,
+       {"s.yaml: obstacles\\[0\\].radius \\(line 4\\): must be greater than 0, got -0.1"}},
+      {"E-SCN-11", {{"s.yaml", scenario("obstacles:\n  - {box: {min: [0.5, 0, 0], max: [0.4, 0.1, 0.1]}}\n")}}, kPlan,
+       2, {"s.yaml: obstacles\\[0\\].box \\(line 4\\): min > max on the x axis"}},
+      {"E-SCN-12", {{"s.yaml", scenario("obstacles:\n  - {box: {min: [0.5, 0, 0], max: [0.5, 0, 0]}}\n")}}, kPlan, 2,
+       {"s.yaml: obstacles\\[0\\].box \\(line 4\\): the box has no extent"}},
+      {"E-SCN-13", {{"s.yaml", scenario("obstacles:\n  - {points: [[0.5, 0.3, 0.5], [0.5, 0.3, 0.5]]}\n")}}, kPlan, 2,
+       {"s.yaml: obstacles\\[0\\].points \\(line 4\\): the points are all the same"}},
+      {"E-SCN-14", {{"s.yaml", scenario("planner: {name: rrt-fast}\n")}}, kPlan, 2,
+       {"s.yaml: planner.name \\(line 3\\): unknown planner 'rrt-fast' \\(known: apf-astar, apf,"}},
+      {"E-SCN-15", {{"s.yaml", scenario("planner: {step_deg: 90}\n")}}, kPlan, 2,
+       {"s.yaml: planner.step_deg \\(line 3\\): must be between 0.0001 and 45, got 90"}},
+      {"E-SCN-16", {{"s.yaml", scenario("planner: {stepdeg: 1}\n")}}, kPlan, 2,
+       {"s.yaml: planner.stepdeg \\(line 3\\): unknown key 'stepdeg' \\(allowed: name, k_attractive,"}},
+      {"E-SCN-17", {{"s.yaml", scenario("planner: {max_iterations: 2.5}\n")}}, kPlan, 2,
+       {"s.yaml: planner.max_iterations \\(line 3\\): expected a whole number"}},
+      {"E-SCN-18", {{"s.yaml", scenario("[a, b]: 1\n")}}, kPlan, 2,
+       {"s.yaml: .*\\(line 3\\): a key must be a plain name, not a list or mapping"}},
+      {"E-SCN-19", {{"s.yaml", scenario("tool: {length: 0, radius: 0.02}\n")}}, kPlan, 2,
+       {"s.yaml: tool.length \\(line 3\\): must be greater than 0, got 0"}},
+      {"E-SCN-20", {{"s.yaml", text("robot: absent-robot.yaml\n" + kOk)}}, kPlan, 2,
+       {"s.yaml: robot \\(line 1\\): cannot load the robot: .*absent-robot.yaml"}},
+      {"E-SCN-21", {{"s.yaml", text("start: {joints_deg: [0, 0, 0, 0, 0, 0]}\ngoal: {joints_deg: [0, 0, 0, 0, 0, 0], joints: [0, 0, 0, 0, 0, 0]}\n")}},
+       kPlan, 2, {"s.yaml: goal \\(line 2\\): give exactly one of"}},
+      // ---- the problem: limits, collisions, reach
+      {"E-PRB-01", {{"s.yaml", text("start: {joints_deg: [0, 150, 0, 0, 0, 0]}\n" + kGoal)}}, kPlan, 2,
+       {"s.yaml: start \\(line 1\\): the start joint 2 = 150 deg is outside its limits \\[-110, 110\\] deg"}},
+      {"E-PRB-02", {{"s.yaml", text(kStart + "goal: {joints_deg: [0, 0, 0, 0, 0, 500]}\n")}}, kPlan, 2,
+       {"s.yaml: goal \\(line 2\\): the goal joint 6 = 500 deg is outside its limits \\[-400, 400\\] deg"}},
+      {"E-PRB-03", {{"s.yaml", scenario("obstacles:\n  - {center: [0, 0.05, 0.1], radius: 0.05}\n")}}, kPlan, 2,
+       {"s.yaml: obstacles\\[0\\] \\(line 4\\): the obstacle intersects the robot's base column \\(by [0-9.e-]+ m\\)"}},
+      {"E-PRB-04", {{"s.yaml", scenario("obstacles:\n  - {center: [0.374, 0, 0.63], radius: 0.05}\n")}}, kPlan, 2,
+       {"s.yaml: start \\(line 1\\): the start configuration is in collision: .*obstacle 1.* overlap by [0-9.e-]+ m"}},
+      {"E-PRB-05",
+       {{"s.yaml", text("start: {joints_deg: [90, 0, 0, 0, 0, 0]}\ngoal: {joints_deg: [0, 0, 0, 0, 0, 0]}\n"
+                        "obstacles:\n  - {center: [0.374, 0, 0.63], radius: 0.05}\n")}},
+       kPlan, 2, {"s.yaml: goal \\(line 2\\): the goal configuration is in collision: .*obstacle 1"}},
+      {"E-PRB-06", {{"s.yaml", text(kStart + "goal: {position: [2, 0, 0.5]}\n")}}, kPlan, 2,
+       {"s.yaml: goal \\(line 2\\): position \\(2.000, 0.000, 0.500\\) is [0-9.]+ m from the shoulder, beyond the "
+        "arm's reach of [0-9.]+ m"}},
+      // ---- command line
+      {"E-CLI-01", {}, "plann {d}/s.yaml", 2, {"^apfstar: error: unknown command 'plann' \\(commands: fk, ik,"}},
+      {"E-CLI-02", {{"s.yaml", text(kOk)}}, kPlan + " --bogus", 2, {"The following argument was not expected: --bogus"}, false},
+      {"E-CLI-03", {}, "check", 2, {"scenario is required"}, false},
+      {"E-CLI-04", {{"s.yaml", text(kOk)}}, kPlan + " --seed abc", 2, {"Could not convert: --seed = abc"}, false},
+      {"E-CLI-05", {}, "fk --joints-deg 0,0,0,0,0", 2,
+       {"^apfstar: error: --joints-deg: expected 6 comma-separated numbers, got 5 in '0,0,0,0,0'"}},
+      {"E-CLI-06", {}, "fk --joints-deg 0,0,x,0,0,0", 2, {"^apfstar: error: --joints-deg: 'x' is not a number"}},
+      {"E-CLI-07", {}, "fk --joints-deg 0,0,inf,0,0,0", 2, {"^apfstar: error: --joints-deg: 'inf' is not a finite number"}},
+      {"E-CLI-08", {}, "fk --joints-deg 0,120,0,0,0,0", 2,
+       {"^apfstar: error: --joints-deg: joint 2 = 120 deg is outside its limits \\[-110, 110\\] deg"}},
+      {"E-CLI-09", {{"s.yaml", text(kOk)}, {"p.csv", text(csv_rows(2, "0,0,0,0,0,0\n"))}},
+       "check {d}/s.yaml --joints-deg 0,0,0,0,0,0 --path {d}/p.csv", 2,
+       {"^apfstar: error: check: give exactly one of --joints-deg or --path"}},
+      {"E-CLI-10", {{"s.yaml", text(kOk)}}, "bench {d} --count 3 --out {out}", 2,
+       {"^apfstar: error: --count, --seed and --kind choose generated scenes; they do not go with SCENARIO_DIR"}},
+      {"E-CLI-11", {{"s.yaml", text(kOk)}}, kPlan + " --planner rrt-fast", 2,
+       {"^apfstar: error: --planner: unknown planner 'rrt-fast' \\(known: apf-astar, apf,"}},
+      {"E-CLI-12", {{"s.yaml", text(kOk)}}, kPlan + " --set stepdeg=1", 2,
+       {"^apfstar: error: --set stepdeg: unknown planner setting 'stepdeg' \\(known: name, k_attractive,"}},
+      {"E-CLI-13", {{"s.yaml", text(kOk)}}, kPlan + " --set step_deg", 2,
+       {"^apfstar: error: --set: expected KEY=VALUE, got 'step_deg'"}},
+      {"E-CLI-14", {{"s.yaml", text(kOk)}}, kPlan + " --set step_deg=nan", 2,
+       {"^apfstar: error: --set step_deg: 'nan' is not a finite number"}},
+      {"E-CLI-15", {}, "ik --position 2,0,0.5", 2,
+       {"^apfstar: error: --position: position \\(2.000, 0.000, 0.500\\) is [0-9.]+ m from the shoulder, beyond"}},
+      {"E-CLI-16", {}, "ik --position 0.3,0,0.5 --quaternion 0,0,0,0", 2,
+       {"^apfstar: error: --quaternion: the quaternion has zero length"}},
+      {"E-CLI-17", {}, "scenes --kind mazes --out {out}", 2, {"^apfstar: error: --kind: unknown kind 'mazes' \\(known: "}},
+      {"E-CLI-18", {{"a.yaml", text(kOk)}, {"b.yaml", text(kOk)}}, "view {d}/a.yaml {d}/b.yaml --out {out}/v.html", 2,
+       {"^apfstar: error: .*b.yaml: a second scenario \\(already .*a.yaml\\); give one scenario only"}},
+      {"E-CLI-19", {{"s.yaml", text(kOk)}}, "bench --planners apf,rrt-fast --count 1 --out {out}", 2,
+       {"^apfstar: error: --planners: unknown planner 'rrt-fast' \\(known: "}},
+      {"E-CLI-20", {{"s.yaml", text(kOk)}}, kPlan + " --export rapid,gcode", 2, {"^apfstar: error: --export: .*gcode"}},
+      // ---- paths for check --path
+      {"E-PATH-01", {{"s.yaml", text(kOk)}, {"p.csv", text("a,b,c\n0,0,0,0,0,0\n")}}, "check {d}/s.yaml --path {d}/p.csv",
+       2, {"^apfstar: error: .*p.csv: line 1: expected the header 'q1,q2,q3,q4,q5,q6'"}},
+      {"E-PATH-02", {{"s.yaml", text(kOk)}, {"p.csv", text("q1,q2,q3,q4,q5,q6\n0,0,0\n")}},
+       "check {d}/s.yaml --path {d}/p.csv", 2, {"^apfstar: error: .*p.csv: line 2: expected 6 values, got 3"}},
+      {"E-PATH-03", {{"s.yaml", text(kOk)}, {"p.csv", text("q1,q2,q3,q4,q5,q6\n0,0,0,0,0,0,0\n")}},
+       "check {d}/s.yaml --path {d}/p.csv", 2,
+       {"^apfstar: error: .*p.csv: line 2, column q6: '0,0' is not a finite number"}},
+      {"E-PATH-04", {{"s.yaml", text(kOk)}, {"p.csv", text("q1,q2,q3,q4,q5,q6\n0,0,nan,0,0,0\n")}},
+       "check {d}/s.yaml --path {d}/p.csv", 2,
+       {"^apfstar: error: .*p.csv: line 2, column q3: 'nan' is not a finite number"}},
+      {"E-PATH-05", {{"s.yaml", text(kOk)}, {"p.csv", text("q1,q2,q3,q4,q5,q6\n")}}, "check {d}/s.yaml --path {d}/p.csv",
+       2, {"^apfstar: error: .*p.csv: the path has no rows"}},
+      {"E-PATH-06", {{"s.yaml", text(kOk)}, {"p.csv", text("")}}, "check {d}/s.yaml --path {d}/p.csv", 2,
+       {"^apfstar: error: .*p.csv: empty file, expected the header 'q1,q2,q3,q4,q5,q6'"}},
+      {"E-PATH-07", {{"s.yaml", text(kOk)}, {"r.json", text("{\"success\": true}")}},
+       "check {d}/s.yaml --path {d}/r.json", 2,
+       {"^apfstar: error: .*r.json: \\(top level\\) \\(line 1\\): missing required key 'path'"}},
+      {"E-PATH-08", {{"s.yaml", text(kOk)}, {"r.json", text("{\"path\": []}")}}, "check {d}/s.yaml --path {d}/r.json",
+       2, {"^apfstar: error: .*r.json: path \\(line 1\\): the path is empty"}},
+      {"E-PATH-09", {{"s.yaml", text(kOk)}, {"p.csv", text(csv_rows(1, "0,0,0,0,0,0\n") + "0,3,0,0,0,0\n")}},
+       "check {d}/s.yaml --path {d}/p.csv", 2,
+       {"^apfstar: error: .*p.csv: waypoint 1: joint 2 = 171.88[0-9]* deg is outside its limits \\[-110, 110\\] deg"}},
+      {"E-PATH-10", {{"s.yaml", text(kOk)}, {"r.json", text("{\"path\": [[0, 0, 0, 0, 0]]}")}},
+       "check {d}/s.yaml --path {d}/r.json", 2, {"^apfstar: error: .*r.json: path\\[0\\] \\(line 1\\): expected 6 numbers, got 5"}},
+      // ---- robot files
+      {"E-ROB-01", {}, "fk --robot {d}/absent-robot.yaml --joints-deg 0,0,0,0,0,0", 2,
+       {"^apfstar: error: .*absent-robot.yaml"}},
+      {"E-ROB-02", {{"r.yaml", text("name: r\njoints: []\n")}}, "fk --robot {d}/r.yaml --joints-deg 0,0,0,0,0,0", 2,
+       {"^apfstar: error: .*r.yaml: joints \\(line 2\\): expected 6 joints, got 0"}},
+      {"E-ROB-03",
+       {{"r.yaml", [] {
+          std::string s = test::slurp(test::source_path("robots/irb120.yaml"));
+          const std::string from = "limits_deg: [-165, 165]";
+          const auto at = s.find(from);
+          if (at != std::string::npos) s.replace(at, from.size(), "limits_deg: [165, -165]");
+          return s;
+        }}},
+       "fk --robot {d}/r.yaml --joints-deg 0,0,0,0,0,0", 2,
+       {"^apfstar: error: .*r.yaml: joints\\[0\\].limits_deg \\(line [0-9]+\\): the lower limit must be below the upper"}},
+      {"E-ROB-04", {{"r.yaml", text("name: r\nbogus: 1\n")}}, "fk --robot {d}/r.yaml --joints-deg 0,0,0,0,0,0", 2,
+       {"^apfstar: error: .*r.yaml: bogus \\(line 2\\): unknown key 'bogus'"}},
+      // ---- export
+      {"E-EXP-01", {{"r.json", text("{\"path\": [[0,0,0,0,0,0]], \"success\": true, \"scenario\": \"x\"}")}},
+       "export {d}/r.json --format rapid --out {out}/p.mod", 2, {"^apfstar: error: .*r.json: no 'trajectory' object"}},
+      {"E-EXP-02", {{"r.json", text("{\"path\": [[0,0,0,0,0,0]], \"success\": false}")}},
+       "export {d}/r.json --format rapid --out {out}/p.mod", 2,
+       {"^apfstar: error: .*r.json: success is false: the plan did not reach the goal, nothing to export"}},
+      {"E-EXP-03", {{"r.json", text("[1, 2]")}}, "export {d}/r.json --format rapid --out {out}/p.mod", 2,
+       {"^apfstar: error: .*r.json: not a report.json \\(expected an object with 'path' and 'success'\\)"}},
+      {"E-EXP-04", {{"r.json", text("{\"path\": [[0,0,0,0,0,0]], \"success\": true}")}},
+       "export {d}/r.json --format gcode --out {out}/p.mod", 2,
+       {"^apfstar: error: --format: unknown format 'gcode' \\(formats: rapid, trajectory-csv, trajectory-json\\)"}},
+      {"E-EXP-05", {{"r.json", text("{not json")}}, "export {d}/r.json --format rapid --out {out}/p.mod", 2,
+       {"^apfstar: error: .*r.json: not a report.json \\(not JSON\\)"}},
+      {"E-EXP-06",
+       {{"r.json", text("{\"path\": [[0,0,0,0,0,0], [0.1,0,0,0,0,0]], \"success\": true, \"scenario\": "
+                        "\"absent-scenario.yaml\", \"trajectory\": {\"speed_scale\": 1, \"sample_rate_hz\": 250, "
+                        "\"blend_deviation_rad\": 0, \"blend_clearance_m\": 0}}")}},
+       "export {d}/r.json --format rapid --out {out}/p.mod", 2,
+       {"^apfstar: error: absent-scenario.yaml: cannot open the file for reading \\(the report's scenario; give it "
+        "with --scenario\\)"}},
+      // ---- absurd sizes, refused up front
+      {"E-LIM-01", {{"s.yaml", [] { return std::string((64u << 20) + 1, '#'); }}}, kPlan, 2,
+       {"^apfstar: error: .*s.yaml: the file is 64 MiB, more than the limit of 64 MiB for an input file"}},
+      {"E-LIM-02", {{"s.yaml", [] { return kOk + std::string((16u << 20), '#'); }}}, kPlan, 2,
+       {"^apfstar: error: .*s.yaml: 16 MiB of YAML or JSON, more than the limit of 16 MiB"}},
+      {"E-LIM-03",
+       {{"s.yaml", [] {
+          std::string s = kStart + kGoal + "obstacles:\n";
+          for (int i = 0; i < 10001; ++i) s += "- {center: [2, 2, 2], radius: 0.01}\n";
+          return s;
+        }}},
+       kPlan, 2, {"^apfstar: error: .*s.yaml: obstacles \\(line 4\\): more than 10000 obstacles"}},
+      {"E-LIM-04",
+       {{"s.yaml", [] {
+          std::string s = kStart + kGoal + "obstacles:\n  - points: [";
+          for (int i = 0; i < 100001; ++i) s += "[2,2,2],";
+          s.back() = ']';
+          return s + "\n";
+        }}},
+       kPlan, 2, {"^apfstar: error: .*s.yaml: obstacles\\[0\\].points \\(line 4\\): more than 100000 points"}},
+      {"E-LIM-05", {{"s.yaml", text(kOk)}, {"p.csv", [] { return csv_rows(5'000'001, "0,0,0,0,0,0\n"); }}},
+       "check {d}/s.yaml --path {d}/p.csv", 2, {"^apfstar: error: .*p.csv: more than 5000000 rows"}},
+      {"E-LIM-06", {}, "workspace --samples 1000000000000 --out {out}", 2,
+       {"^apfstar: error: --samples: must be between 1 and 2000000000, got 1000000000000"}},
+      {"E-LIM-07", {}, "workspace --samples 1000 --csv-max 100000000 --out {out}", 2,
+       {"^apfstar: error: --csv-max: must be between 0 and 10000000, got 100000000"}},
+      {"E-LIM-08", {{"s.yaml", text(kOk)}}, kPlan + " --time-limit-s 3.2e9", 2,
+       {"^apfstar: error: --time-limit-s: must be between 1e-06 and 86400, got 3.2e\\+09"}},
+      {"E-LIM-09", {{"s.yaml", text(kOk)}}, kPlan + " --max-iterations 10000000000", 2,
+       {"^apfstar: error: --max-iterations: must be between 1 and 1e\\+09, got 1e\\+10"}},
+      {"E-LIM-10", {}, "scenes --count 1000000 --out {out}", 2, {"^apfstar: error: --count: must be between 1 and 100000, got 1000000"}},
+      {"E-LIM-11", {}, "bench --count 1 --repeats 1000000 --out {out}", 2,
+       {"^apfstar: error: --repeats: must be between 1 and 10000, got 1000000"}},
+      {"E-LIM-12", {}, "bench --count 1 --time-limit-s 1e9 --out {out}", 2,
+       {"^apfstar: error: --time-limit-s: must be in \\(0, 86400\\], got 1e\\+09"}},
+      // ---- outputs
+      {"E-OUT-01", {{"s.yaml", text(kOk)}, {"file", text("x")}}, "plan {d}/s.yaml --no-view --out {d}/file/sub", 2,
+       {"^apfstar: error: .*file/sub: cannot create the output folder"}},
+      // ---- ran correctly, no path (exit 1)
+      {"E-RUN-01", {}, "plan " + exp2 + " --planner apf --no-view --out {d}/run", 1, {}},
+      {"E-RUN-02", {{"s.yaml", text(kStart + kGoal + "obstacles:\n  - {center: [0.3624, 0.0925, 0.63], radius: 0.05}\n")},
+                    {"p.csv", text(csv_rows(1, "0,0,0,0,0,0\n") + "0.5,0,0,0,0,0\n")}},
+       "check {d}/s.yaml --path {d}/p.csv", 1, {}},
+  };
+}
+
+std::string replace_all(std::string s, const std::string& from, const std::string& to) {
+  for (std::size_t at = s.find(from); at != std::string::npos; at = s.find(from, at + to.size())) {
+    s.replace(at, from.size(), to);
+  }
+  return s;
+}
+
+class Catalogue : public testing::TestWithParam<Case> {};
+
+TEST_P(Catalogue, ExitStatusMessageAndNothingWritten) {
+  const Case& c = GetParam();
+  std::string name = c.id;
+  std::replace(name.begin(), name.end(), '-', '_');
+  const std::string dir = test::temp_dir("errors_" + name);
+  for (const auto& [file, content] : c.files) {
+    std::ofstream(dir + "/" + file, std::ios::binary) << content();
+  }
+  const std::string out = dir + "/out";
+  std::string args = replace_all(c.args, "{d}", dir);
+  args = replace_all(args, "{out}", out);
+  args = replace_all(args, "{src}", APFSTAR_SOURCE_DIR);
+  const auto r = run_apfstar(args);
+  SCOPED_TRACE(c.id + ": apfstar " + args + "\nstderr: " + r.err + "\nstdout: " + r.out.substr(0, 2000));
+  ASSERT_EQ(r.status, c.status);
+  for (const std::string& p : c.patterns) {
+    EXPECT_TRUE(std::regex_search(r.err, std::regex(p))) << "stderr does not match: " << p;
+  }
+  if (c.status == 2) {
+    EXPECT_EQ(r.err.rfind(c.one_line ? "apfstar: error: " : "", 0), 0u);
+    if (c.one_line) {
+      EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << "one message, one line";
+    }
+    EXPECT_TRUE(r.out.empty());
+    EXPECT_FALSE(fs::exists(out)) << "a run with bad input wrote to --out";
+  }
+  if (c.id == "E-RUN-01") {  // exit 1: the report is written, success false, with the partial path
+    const std::string report = test::slurp(dir + "/run/report.json");
+    EXPECT_NE(report.find("\"success\": false"), std::string::npos);
+    EXPECT_TRUE(fs::exists(dir + "/run/path.csv"));
+  }
+  fs::remove_all(dir);
+}
+
+INSTANTIATE_TEST_SUITE_P(Errors, Catalogue, testing::ValuesIn(cases()), [](const auto& param_info) {
+  std::string n = param_info.param.id;
+  std::replace(n.begin(), n.end(), '-', '_');
+  return n;
+});
+
+/// Every id in docs/errors.md has a case above and every case an entry: the table rows start
+/// with "| E-XXX-NN |".
+TEST(CatalogueDocument, EveryEntryHasACaseAndEveryCaseAnEntry) {
+  const std::string doc = test::slurp(test::source_path("docs/errors.md"));
+  ASSERT_FALSE(doc.empty());
+  std::set<std::string> documented;
+  const std::regex row("^\\| *(E-[A-Z]+-[0-9]{2}) *\\|");
+  std::istringstream in(doc);
+  std::string line;
+  while (std::getline(in, line)) {
+    std::smatch m;
+    if (std::regex_search(line, m, row)) {
+      EXPECT_TRUE(documented.insert(m[1]).second) << "documented twice: " << m[1];
+    }
+  }
+  std::set<std::string> tested;
+  for (const Case& c : cases()) EXPECT_TRUE(tested.insert(c.id).second) << "two cases named " << c.id;
+  for (const std::string& id : documented) EXPECT_TRUE(tested.count(id)) << id << " is documented but has no case";
+  for (const std::string& id : tested) EXPECT_TRUE(documented.count(id)) << id << " has a case but no entry";
+  EXPECT_GE(documented.size(), 60u);
+}
+
+/// A run that fails with exit 2 leaves an existing report.json (and path.csv) in --out as it was.
+TEST(CatalogueOutputs, AFailedRunLeavesAnExistingReportUntouched) {
+  const std::string dir = test::temp_dir("errors_untouched");
+  const std::string out = dir + "/out";
+  fs::create_directories(out);
+  std::ofstream(out + "/report.json") << "{\"previous\": true}\n";
+  std::ofstream(out + "/path.csv") << "q1,q2,q3,q4,q5,q6\n0,0,0,0,0,0\n";
+  std::ofstream(dir + "/s.yaml") << kStart << "goal: {position: [2, 0, 0.5]}\n";
+  const auto before = fs::last_write_time(out + "/report.json");
+  const auto r = run_apfstar("plan " + dir + "/s.yaml --out " + out);
+  EXPECT_EQ(r.status, 2) << r.err;
+  EXPECT_EQ(test::slurp(out + "/report.json"), "{\"previous\": true}\n");
+  EXPECT_EQ(test::slurp(out + "/path.csv"), "q1,q2,q3,q4,q5,q6\n0,0,0,0,0,0\n");
+  EXPECT_EQ(fs::last_write_time(out + "/report.json"), before);
+  std::size_t files = 0;
+  for (const auto& e : fs::directory_iterator(out)) files += e.is_regular_file() ? 1 : 0;
+  EXPECT_EQ(files, 2u) << "no new or temporary file";
+  fs::remove_all(dir);
+}
+
+}  // namespace
+}  // namespace apfstar
