@@ -4,7 +4,9 @@
 // non-success status within the budget.
 #include <gtest/gtest.h>
 
+#include <chrono>
 #include <cstdio>
+#include <cstdlib>
 #include <map>
 #include <random>
 #include <string>
@@ -16,6 +18,9 @@ namespace apfstar {
 namespace {
 
 const std::vector<std::string> kPlanners = {"apf", "apf-joint", "astar", "apf-astar"};
+/// Every planner plan() knows: ours and the OMPL baselines.
+const std::vector<std::string> kAllPlanners = {"apf",         "apf-joint", "astar",    "apf-astar",
+                                               "rrt-connect", "prm",       "rrt-star", "bit-star"};
 
 /// Budgets enough to exercise escapes and searches, short for failures (A* expansions cost 12
 /// segment checks each, APF steps one).
@@ -183,6 +188,73 @@ TEST(PlannerHarness, AStartInCollisionIsReportedAndNothingIsPlanned) {
     EXPECT_EQ(r.path.size(), 1u);
     EXPECT_NE(r.message.find("start configuration is in collision"), std::string::npos) << r.message;
     EXPECT_NE(r.message.find("obstacle 1"), std::string::npos) << r.message;
+  }
+}
+
+/// The constant of the time bound: 50 ms, times APFSTAR_TIME_SLACK (default 1; 10 when the
+/// case scale is below 1, as in the sanitizer build, whose iterations are ten times slower).
+double time_slack_s() {
+  if (const char* f = std::getenv("APFSTAR_TIME_SLACK")) return 0.05 * std::atof(f);
+  const char* scale = std::getenv("APFSTAR_TEST_SCALE");
+  return 0.05 * (scale && std::atof(scale) < 1.0 ? 10.0 : 1.0);
+}
+
+/// A correctness bound, not a speed test: with unlimited iterations, a hard world (the cage with
+/// the goal outside: no way out) and 0.2 s, every planner returns within 1.1 x 0.2 s plus a
+/// constant, with a valid, non-successful result; the OMPL baselines too.
+TEST(PlannerHarness, EveryPlannerHonoursItsTimeBudgetInAWorldWithNoWayOut) {
+  Joints q;
+  q << 0.3, 0.2, -0.3, 0.5, 0.6, 0.0;
+  const Problem cage = boxed_in(q, harness_settings("apf-astar"));
+  std::mt19937_64 rng(8);
+  Joints outside;
+  do {
+    outside = test::random_joints(cage.model->robot(), rng);
+  } while (!(cage.model->clearance_m(outside) > 0.01) || std::abs(outside[0] - q[0]) < deg_to_rad(60));
+  const double budget_s = 0.2;
+  const double bound_s = 1.1 * budget_s + time_slack_s();
+  for (const std::string& name : kAllPlanners) {
+    Problem p = cage;
+    p.settings = harness_settings(name);
+    p.settings.max_iterations = 1'000'000'000;
+    p.settings.astar_max_expansions = 1'000'000'000;
+    p.settings.time_limit_s = budget_s;
+    p.goal = outside;
+    p.goal_position_m = cage.model->kinematics().flange_position(outside);
+    const auto t0 = std::chrono::steady_clock::now();
+    const PlanResult r = plan(p);
+    const double wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    std::printf("[ budget   ] %-11s %.3f s wall for a %.1f s budget (bound %.3f s): %s\n", name.c_str(), wall_s,
+                budget_s, bound_s, to_string(r.status));
+    EXPECT_LE(wall_s, bound_s) << name << ": " << r.message;
+    EXPECT_FALSE(r.success()) << name << ": " << r.message;
+    ASSERT_FALSE(r.path.empty()) << name;
+    EXPECT_EQ(r.path.front(), p.start) << name;
+    EXPECT_TRUE(check_path(*p.model, r.path).collision_free) << name;
+    EXPECT_FALSE(r.message.empty()) << name;
+  }
+}
+
+/// Worlds where nothing can be planned end at once with the right status, for every planner:
+/// the start in collision (blocked) and the goal in collision (no path; classical APF, which
+/// aims at the goal's position, ends without success).
+TEST(PlannerHarness, EveryPlannerRefusesAStartOrGoalInCollision) {
+  const ForwardKinematics fk(irb120());
+  const Joints home = Joints::Zero();
+  const Joints other = Joints::Constant(0.3);
+  for (const std::string& name : kAllPlanners) {
+    PlannerSettings s = harness_settings(name);
+    const PlanResult start = plan(test::make_problem(home, other, {{fk.flange_position(home), 0.05}}, s));
+    EXPECT_EQ(start.status, PlanStatus::kBlocked) << name << ": " << start.message;
+    EXPECT_NE(start.message.find("start configuration is in collision"), std::string::npos) << start.message;
+    const Problem p = test::make_problem(home, other, {{fk.flange_position(other), 0.05}}, s);
+    const PlanResult goal = plan(p);
+    EXPECT_FALSE(goal.success()) << name << ": " << goal.message;
+    EXPECT_TRUE(check_path(*p.model, goal.path).collision_free) << name;
+    if (name == "apf") continue;  // classical APF aims at the goal position, not at a configuration
+    EXPECT_EQ(goal.status, PlanStatus::kNoPath) << name << ": " << goal.message;
+    EXPECT_NE(goal.message.find("goal configuration is in collision"), std::string::npos) << goal.message;
+    EXPECT_EQ(goal.path.size(), 1u) << name;
   }
 }
 
