@@ -1,10 +1,18 @@
-// Helpers shared by the tests: seeded random inputs and the case-count scale.
+// Helpers shared by the tests: seeded random inputs, the case-count scale, temporary folders
+// and the message of an InputError.
 #pragma once
 
+#include <unistd.h>
+
 #include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <functional>
 #include <random>
+#include <sstream>
 #include <string>
 
+#include "apfstar/core/error.hpp"
 #include "apfstar/robot/robot.hpp"
 
 namespace apfstar::test {
@@ -29,6 +37,32 @@ inline Joints random_joints(const Robot& robot, std::mt19937_64& rng) {
 
 inline std::string source_path(const std::string& relative) {
   return std::string(APFSTAR_SOURCE_DIR) + "/" + relative;
+}
+
+inline std::string slurp(const std::string& path) {
+  std::ifstream in(path);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+/// A fresh, empty temporary folder for one test (unique per process).
+inline std::string temp_dir(const std::string& name) {
+  const auto dir = std::filesystem::temp_directory_path() /
+                   ("apfstar_" + name + "_" + std::to_string(::getpid()));
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  return dir.string();
+}
+
+/// The message of the InputError that `f` throws, or "(no error)".
+inline std::string error_of(const std::function<void()>& f) {
+  try {
+    f();
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "(no error)";
 }
 
 }  // namespace apfstar::test

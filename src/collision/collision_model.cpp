@@ -52,12 +52,22 @@ CollisionModel::CollisionModel(const Robot& robot, std::vector<Sphere> obstacles
   for (ModelCapsule& c : capsules_) {
     for (int j = 0; j < kDof; ++j) c.motion_bound_m[j] = c.moving ? motion_bound(robot_, c.link, j) : 0.0;
   }
+  // Static capsules (the base column) are placed once: their frame does not depend on q.
+  const FrameSet home = fk_.frames(Joints::Zero());
+  for (std::size_t i = 0; i < capsules_.size(); ++i) {
+    const LinkCapsule& c = capsules_[i].link;
+    if (!capsules_[i].moving) static_world_[i] = {home[c.frame].apply(c.start_m), home[c.frame].apply(c.end_m), c.radius_m};
+  }
 }
 
 void CollisionModel::geometry(const Joints& q, LinkGeometry& out) const {
   fk_.frames(q, out.frames);
   const std::size_t n = capsules_.size();
   for (std::size_t i = 0; i < n; ++i) {
+    if (!capsules_[i].moving) {
+      out.capsules[i] = static_world_[i];
+      continue;
+    }
     const LinkCapsule& c = capsules_[i].link;
     const Frame& f = out.frames[c.frame];
     out.capsules[i] = {f.apply(c.start_m), f.apply(c.end_m), c.radius_m};

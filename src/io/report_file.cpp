@@ -2,6 +2,7 @@
 
 #include <charconv>
 #include <cmath>
+#include <span>
 #include <sstream>
 
 #include "apfstar/core/error.hpp"
@@ -20,6 +21,18 @@ nlohmann::json joints_json(const Joints& q) {
 
 /// JSON has no infinity: an unbounded clearance (no obstacles) is written as null.
 nlohmann::json finite_or_null(double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(); }
+
+/// A path and its measurements, as both the report's top level and its `raw` block give them.
+void put_path(nlohmann::json& j, const PathMetrics& m, std::span<const Joints> path) {
+  j["path_length_m"] = m.path_length_m;
+  j["joint_path_length_rad"] = m.joint_path_length_rad;
+  j["target_error_m"] = m.target_error_m;
+  j["min_clearance_m"] = finite_or_null(m.min_clearance_m);
+  j["waypoints"] = m.waypoints;
+  nlohmann::json rows = nlohmann::json::array();
+  for (const Joints& q : path) rows.push_back(joints_json(q));
+  j["path"] = std::move(rows);
+}
 
 std::vector<Joints> read_csv(const std::string& text, const std::string& file) {
   std::vector<Joints> path;
@@ -98,15 +111,8 @@ nlohmann::json report_json(const Problem& problem, const PlanResult& result,
   r["iterations"] = result.iterations;
   r["local_minima"] = result.local_minima;
   r["planning_time_s"] = result.planning_time_s;
-  r["path_length_m"] = metrics.path_length_m;
   r["raw_path_length_m"] = metrics.path_length_m;
-  r["joint_path_length_rad"] = metrics.joint_path_length_rad;
-  r["target_error_m"] = metrics.target_error_m;
-  r["min_clearance_m"] = finite_or_null(metrics.min_clearance_m);
-  r["waypoints"] = metrics.waypoints;
-  nlohmann::json path = nlohmann::json::array();
-  for (const Joints& q : result.path) path.push_back(joints_json(q));
-  r["path"] = std::move(path);
+  put_path(r, metrics, result.path);
   return r;
 }
 
@@ -114,22 +120,11 @@ nlohmann::json report_json(const Problem& problem, const PlanResult& result, con
                            const std::string& scenario_file, const FinalPath& final_path) {
   nlohmann::json r = report_json(problem, result, raw_metrics, scenario_file);
   nlohmann::json raw;
-  raw["path"] = r["path"];
-  for (const char* key : {"path_length_m", "joint_path_length_rad", "waypoints", "min_clearance_m", "target_error_m"}) {
-    raw[key] = r[key];
-  }
+  put_path(raw, raw_metrics, result.path);
   raw["collision_free"] = raw_metrics.collision_free;
-  const PathMetrics& m = final_path.metrics;
   r["raw"] = std::move(raw);
-  r["success"] = r["success"].get<bool>() && m.collision_free;
-  r["path_length_m"] = m.path_length_m;
-  r["joint_path_length_rad"] = m.joint_path_length_rad;
-  r["target_error_m"] = m.target_error_m;
-  r["min_clearance_m"] = finite_or_null(m.min_clearance_m);
-  r["waypoints"] = m.waypoints;
-  nlohmann::json path = nlohmann::json::array();
-  for (const Joints& q : final_path.path) path.push_back(joints_json(q));
-  r["path"] = std::move(path);
+  r["success"] = r["success"].get<bool>() && final_path.metrics.collision_free;
+  put_path(r, final_path.metrics, final_path.path);
   r["shortening"] = final_path.shortening;
   return r;
 }

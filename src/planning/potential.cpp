@@ -102,43 +102,36 @@ double JointPotential::evaluate(const Joints& q, Joints* gradient) const {
   Joints pair_grad = Joints::Zero();  // sum of the pair terms' gradients (without rho)
 
   const auto& caps = model_->capsules();
-  const auto& obstacles = model_->obstacles();
+  // One pair term of Eq. (20): the cheap distance rejects first; only a pair inside d_o pays for
+  // its closest points. A frame < 0 is a static shape (obstacle, base column): no gradient.
+  const auto add_pair = [&](double d, const auto& closest_points, int first_frame, int second_frame) {
+    if (d > p.influence_m) return;
+    const Repulsion r = repulsion(d, p);
+    pair_sum += r.value;
+    if constexpr (kWithGradient) {
+      const SurfaceDistance sd = closest_points();
+      const Vec3 w = sd.on_first_m - sd.on_second_m;
+      const double wn = w.norm();
+      if (!(wn > 0.0)) return;
+      const Vec3 unit = w / wn;
+      if (first_frame >= 0) add_point_gradient(frames, first_frame, sd.on_first_m, unit, r.slope, pair_grad);
+      if (second_frame >= 0) add_point_gradient(frames, second_frame, sd.on_second_m, unit, -r.slope, pair_grad);
+    }
+  };
   for (const int i : model_->obstacle_capsules()) {
     const Capsule& c = g.capsules[i];
-    for (const Sphere& s : obstacles) {
-      // Cheap reject before the closest point: capsule_sphere_distance_m is the same number.
-      const double d = capsule_sphere_distance_m(c, s);
-      if (d > p.influence_m) continue;
-      const Repulsion r = repulsion(d, p);
-      pair_sum += r.value;
-      if constexpr (kWithGradient) {
-        const SurfaceDistance sd = capsule_sphere_distance(c, s);
-        const Vec3 w = sd.on_first_m - s.center_m;
-        const double wn = w.norm();
-        if (wn > 0.0) add_point_gradient(frames, caps[i].link.frame, sd.on_first_m, w / wn, r.slope, pair_grad);
-      }
+    for (const Sphere& s : model_->obstacles()) {
+      add_pair(capsule_sphere_distance_m(c, s), [&] { return capsule_sphere_distance(c, s); }, caps[i].link.frame, -1);
     }
   }
   if (p.repel_self) {
     for (const auto& pair : model_->self_pairs()) {
       const Capsule& c1 = g.capsules[pair[0]];
       const Capsule& c2 = g.capsules[pair[1]];
-      const double d = capsule_capsule_distance_m(c1, c2);
-      if (d > p.influence_m) continue;
-      const Repulsion r = repulsion(d, p);
-      pair_sum += r.value;
-      if constexpr (kWithGradient) {
-        const SurfaceDistance sd = capsule_capsule_distance(c1, c2);
-        const Vec3 w = sd.on_first_m - sd.on_second_m;
-        const double wn = w.norm();
-        if (wn > 0.0) {
-          const Vec3 u = w / wn;
-          const ModelCapsule& m1 = caps[pair[0]];
-          const ModelCapsule& m2 = caps[pair[1]];
-          if (m1.moving) add_point_gradient(frames, m1.link.frame, sd.on_first_m, u, r.slope, pair_grad);
-          if (m2.moving) add_point_gradient(frames, m2.link.frame, sd.on_second_m, u, -r.slope, pair_grad);
-        }
-      }
+      const ModelCapsule& m1 = caps[pair[0]];
+      const ModelCapsule& m2 = caps[pair[1]];
+      add_pair(capsule_capsule_distance_m(c1, c2), [&] { return capsule_capsule_distance(c1, c2); },
+               m1.moving ? m1.link.frame : -1, m2.moving ? m2.link.frame : -1);
     }
   }
   const double u = u_att + rho * pair_sum;

@@ -6,9 +6,9 @@
 
 #include <filesystem>
 #include <fstream>
-#include <unistd.h>
 
 #include "apfstar/core/error.hpp"
+#include "test_support.hpp"
 
 namespace apfstar {
 namespace {
@@ -163,8 +163,7 @@ TEST(BenchOptionsCheck, BadInputIsAnInputError) {
 
 TEST(BenchScenes, AFolderIsReadInNameOrderWithItsKinds) {
   namespace fs = std::filesystem;
-  const fs::path dir = fs::temp_directory_path() / ("apfstar-bench-test-" + std::to_string(::getpid()));
-  fs::create_directories(dir);
+  const fs::path dir = test::temp_dir("bench_scenes");
   const auto generated = generate_scenes({SceneKind::kTrap, SceneKind::kOpen}, 1, 9);
   for (const GeneratedScene& g : generated) std::ofstream(dir / (g.name + ".yaml")) << scene_yaml(g);
   std::ofstream(dir / "notes.txt") << "not a scenario";

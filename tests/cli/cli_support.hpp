@@ -10,6 +10,8 @@
 #include <sstream>
 #include <string>
 
+#include "test_support.hpp"
+
 namespace apfstar::test {
 
 struct Run {
@@ -17,22 +19,6 @@ struct Run {
   std::string out;
   std::string err;
 };
-
-inline std::string slurp(const std::string& path) {
-  std::ifstream in(path);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
-/// A fresh, empty temporary folder for one test.
-inline std::string temp_dir(const std::string& name) {
-  const auto dir = std::filesystem::temp_directory_path() /
-                   ("apfstar_" + name + "_" + std::to_string(::getpid()));
-  std::filesystem::remove_all(dir);
-  std::filesystem::create_directories(dir);
-  return dir.string();
-}
 
 /// `args` is passed to the shell as written (quote what needs quoting).
 inline Run run_apfstar(const std::string& args) {

@@ -8,10 +8,13 @@
 #include "apfstar/io/scenario_file.hpp"
 #include "apfstar/planning/planner.hpp"
 #include "apfstar/trajectory/shortcut.hpp"
+#include "test_support.hpp"
 #include "trajectory/trajectory_fixtures.hpp"
 
 namespace apfstar {
 namespace {
+
+using test::error_of;
 
 /// A timed path of a seeded zig-zag case.
 struct TimedCase {
@@ -25,15 +28,6 @@ TimedCase timed_case(std::mt19937_64& rng, double rate_hz = 250) {
   t.timed = plan_trajectory(*t.c.model, t.c.path);
   t.samples = t.timed.trajectory.sample(rate_hz);
   return t;
-}
-
-std::string error_of(const std::function<void()>& f) {
-  try {
-    f();
-  } catch (const InputError& e) {
-    return e.what();
-  }
-  return "(no error)";
 }
 
 TEST(TrajectoryCsv, RoundTripsEveryNumberExactly) {

@@ -4,8 +4,6 @@
 
 #include <gtest/gtest.h>
 
-#include <unistd.h>
-
 #include <filesystem>
 #include <fstream>
 #include <functional>
@@ -18,20 +16,12 @@ namespace apfstar {
 namespace {
 
 namespace fs = std::filesystem;
+using test::error_of;
 
 std::size_t count(const std::string& text, const std::string& what) {
   std::size_t n = 0;
   for (auto p = text.find(what); p != std::string::npos; p = text.find(what, p + 1)) ++n;
   return n;
-}
-
-std::string error_of(const std::function<void()>& f) {
-  try {
-    f();
-  } catch (const InputError& e) {
-    return e.what();
-  }
-  return "(no error)";
 }
 
 bool rsvg_installed() {
@@ -105,8 +95,7 @@ TEST(PathFigure, JointAnglesHaveSixPanelsOneLinePerPath) {
 
 TEST(PathFigure, WritesSvgAndPngAtomically) {
   const Fixture f;
-  const fs::path dir = fs::temp_directory_path() / ("apfstar_path_figure_" + std::to_string(::getpid())) / "new";
-  fs::remove_all(dir.parent_path());
+  const fs::path dir = fs::path(test::temp_dir("path_figure")) / "new";
   PathFigureOptions o;
   o.name = "experiment-2";
   const std::vector<std::string> files = write_path_figures(dir.string(), f.scenario, f.paths, o);

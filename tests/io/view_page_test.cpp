@@ -6,8 +6,6 @@
 
 #include <gtest/gtest.h>
 
-#include <unistd.h>
-
 #include <bit>
 #include <functional>
 #include <filesystem>
@@ -23,6 +21,7 @@ namespace apfstar {
 namespace {
 
 using nlohmann::json;
+using test::error_of;
 
 #define REQUIRE_VIEWER()                                                                          \
   if (!view_page_available()) {                                                                   \
@@ -46,15 +45,6 @@ json page_data(const std::string& html) {
   EXPECT_NE(a, std::string::npos);
   const auto b = html.find("</script>", a);
   return json::parse(html.substr(a + open.size(), b - a - open.size()));
-}
-
-std::string error_of(const std::function<void()>& f) {
-  try {
-    f();
-  } catch (const InputError& e) {
-    return e.what();
-  }
-  return "(no error)";
 }
 
 std::size_t count(const std::string& text, const std::string& what) {
@@ -211,8 +201,7 @@ TEST(ViewPage, ReadsAReportAndNamesWhatIsWrongInOne) {
 }
 
 TEST(ViewPage, ReadsReportAndCsvFiles) {
-  const auto dir = std::filesystem::temp_directory_path() / ("apfstar_view_page_" + std::to_string(::getpid()));
-  std::filesystem::create_directories(dir);
+  const std::filesystem::path dir = test::temp_dir("view_page");
   const std::string csv = (dir / "path.csv").string(), report = (dir / "report.json").string(),
                     broken = (dir / "broken.json").string();
   std::ofstream(csv) << "q1,q2,q3,q4,q5,q6\n0,0,0,0,0,0\n0.5,0,0,0,0,1e-3\n";

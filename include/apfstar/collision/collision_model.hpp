@@ -85,6 +85,7 @@ class CollisionModel {
   std::vector<ModelCapsule> capsules_;
   std::vector<int> obstacle_capsules_;
   std::vector<std::array<int, 2>> self_pairs_;
+  std::array<Capsule, kMaxCapsules> static_world_{};  ///< capsules that never move, in the base frame
 };
 
 }  // namespace apfstar
