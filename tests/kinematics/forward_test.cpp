@@ -3,6 +3,9 @@
 
 #include <gtest/gtest.h>
 
+#include <bit>
+#include <cstdint>
+
 #include <random>
 
 #include "apfstar/kinematics/fast_trig.hpp"
@@ -109,6 +112,35 @@ TEST(FastTrig, WithinTwoUlpOfTheStandardLibrary) {
   EXPECT_EQ(s, std::sin(1e9));
   sincos_fast(std::nan(""), s, c);
   EXPECT_TRUE(std::isnan(s) && std::isnan(c));
+}
+
+TEST(FastTrig, TheArrayFormGivesTheScalarValuesInEveryQuadrant) {
+  // Quadrant boundaries (multiples of pi/4 and their neighbours), signed zeros, and a run with
+  // one out-of-range value, which sends the whole array through the checked path.
+  std::vector<double> x;
+  for (int k = -16; k <= 16; ++k) {
+    const double b = k * (kPi / 4.0);
+    for (const double e : {-1e-12, 0.0, 1e-12}) x.push_back(b + e);
+  }
+  x.push_back(-0.0);
+  x.push_back(1e5);
+  x.push_back(-1e5);
+  std::mt19937_64 rng(4);
+  std::uniform_real_distribution<double> u(-10.0, 10.0);
+  for (int k = 0; k < test::scaled(20000); ++k) x.push_back(u(rng));
+  for (const bool with_large : {false, true}) {
+    if (with_large) x.push_back(3e7);
+    std::vector<double> s(x.size()), c(x.size());
+    sincos_fast(x.data(), s.data(), c.data(), x.size());
+    for (std::size_t i = 0; i < x.size(); ++i) {
+      double si = 0, ci = 0;
+      sincos_fast(x[i], si, ci);
+      ASSERT_EQ(std::bit_cast<std::uint64_t>(s[i]), std::bit_cast<std::uint64_t>(si)) << x[i];
+      ASSERT_EQ(std::bit_cast<std::uint64_t>(c[i]), std::bit_cast<std::uint64_t>(ci)) << x[i];
+      ASSERT_NEAR(si, std::sin(x[i]), 4.5e-16) << x[i];
+      ASSERT_NEAR(ci, std::cos(x[i]), 4.5e-16) << x[i];
+    }
+  }
 }
 
 }  // namespace

@@ -1,23 +1,27 @@
 // Sine and cosine of several angles at once, for forward kinematics' hot loop.
 // Cody-Waite reduction by pi/2 and fdlibm's minimax kernels: within 2 ulp of std::sin/std::cos
 // for |x| <= 1e5 (tested); larger arguments fall back to the standard library.
+// Branch-free in the quadrant: joint angles are random to a branch predictor, and a mispredicted
+// switch per joint cost more than the polynomials. The array form vectorizes.
 #pragma once
 
+#include <bit>
 #include <cmath>
+#include <cstddef>
 #include <cstdint>
 
 namespace apfstar {
+namespace detail {
 
-inline void sincos_fast(double x, double& s, double& c) {
+/// sin and cos of x, |x| <= 1e5 (no range check).
+inline void sincos_reduced(double x, double& s, double& c) {
   constexpr double kTwoOverPi = 6.36619772367581382433e-01;
   constexpr double kPio2Hi = 1.57079632673412561417e+00;  // first 33 bits of pi/2
   constexpr double kPio2Lo = 6.07710050650619224932e-11;  // pi/2 - kPio2Hi
-  if (!(std::fabs(x) <= 1e5)) {
-    s = std::sin(x);
-    c = std::cos(x);
-    return;
-  }
-  const double k = std::nearbyint(x * kTwoOverPi);
+  // Round to nearest by the 1.5 * 2^52 trick (exact for |x * 2/pi| < 2^51): no libm call.
+  constexpr double kRound = 6755399441055744.0;
+  const double t = x * kTwoOverPi + kRound;  // k sits in t's low mantissa bits
+  const double k = t - kRound;
   const double r = (x - k * kPio2Hi) - k * kPio2Lo;
   const double z = r * r;
   // fdlibm __kernel_sin / __kernel_cos coefficients on [-pi/4, pi/4].
@@ -38,12 +42,35 @@ inline void sincos_fast(double x, double& s, double& c) {
                                        z * (2.08757232129817482790e-09 +
                                             z * -1.13596475577881948265e-11)))));
   const double cr = w + (((1.0 - w) - hz) + cpoly);
-  switch (static_cast<std::int64_t>(k) & 3) {
-    case 0: s = sr; c = cr; break;
-    case 1: s = cr; c = -sr; break;
-    case 2: s = -sr; c = -cr; break;
-    default: s = -cr; c = sr; break;
+  // Quadrant q = k mod 4: odd q swaps sin and cos; q in {2, 3} negates sin, q in {1, 2} cos.
+  const std::uint64_t q = std::bit_cast<std::uint64_t>(t);  // k mod 4 in the two lowest bits
+  const std::uint64_t swap = 0 - (q & 1);
+  const std::uint64_t sb = std::bit_cast<std::uint64_t>(sr), cb = std::bit_cast<std::uint64_t>(cr);
+  const std::uint64_t s_sign = (q & 2) << 62, c_sign = ((q + 1) & 2) << 62;
+  s = std::bit_cast<double>(((sb & ~swap) | (cb & swap)) ^ s_sign);
+  c = std::bit_cast<double>(((cb & ~swap) | (sb & swap)) ^ c_sign);
+}
+
+}  // namespace detail
+
+inline void sincos_fast(double x, double& s, double& c) {
+  if (!(std::fabs(x) <= 1e5)) {  // also NaN and infinity
+    s = std::sin(x);
+    c = std::cos(x);
+    return;
   }
+  detail::sincos_reduced(x, s, c);
+}
+
+/// s[i], c[i] = sin, cos of x[i] for i < n; the same values as sincos_fast, several at a time.
+inline void sincos_fast(const double* x, double* s, double* c, std::size_t n) {
+  bool in_range = true;
+  for (std::size_t i = 0; i < n; ++i) in_range &= std::fabs(x[i]) <= 1e5;
+  if (!in_range) {
+    for (std::size_t i = 0; i < n; ++i) sincos_fast(x[i], s[i], c[i]);
+    return;
+  }
+  for (std::size_t i = 0; i < n; ++i) detail::sincos_reduced(x[i], s[i], c[i]);
 }
 
 }  // namespace apfstar
