@@ -2,17 +2,29 @@ find_package(GTest REQUIRED)
 include(GoogleTest)
 find_package(fcl QUIET)
 
+# Every test program compiles with the same flags; the headers they all parse (GoogleTest, Eigen,
+# nlohmann-json: about 4 s of CPU per file at -O3) are precompiled once and reused by all.
+function(apfstar_test_settings target)
+  target_link_libraries(${target} PRIVATE apfstar_lib GTest::gtest GTest::gtest_main)
+  target_include_directories(${target} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  target_compile_definitions(${target} PRIVATE
+    APFSTAR_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
+    APFSTAR_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/../shared/examples"
+    APFSTAR_BINARY="$<TARGET_FILE:apfstar>")
+endfunction()
+add_library(apfstar_test_pch OBJECT ${CMAKE_CURRENT_SOURCE_DIR}/test_pch.cpp)
+apfstar_test_settings(apfstar_test_pch)
+target_precompile_headers(apfstar_test_pch PRIVATE
+  <gtest/gtest.h> <Eigen/Core> <Eigen/Geometry> <nlohmann/json.hpp>
+  <filesystem> <functional> <random> <string> <vector>)
+
 # One test program per test file: tests/<concept>/<name>_test.cpp.
 file(GLOB_RECURSE APFSTAR_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
 foreach(src ${APFSTAR_TEST_SOURCES})
   get_filename_component(name ${src} NAME_WE)
   add_executable(${name} ${src})
-  target_link_libraries(${name} PRIVATE apfstar_lib GTest::gtest GTest::gtest_main)
-  target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-  target_compile_definitions(${name} PRIVATE
-    APFSTAR_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
-    APFSTAR_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/../shared/examples"
-    APFSTAR_BINARY="$<TARGET_FILE:apfstar>")
+  apfstar_test_settings(${name})
+  target_precompile_headers(${name} REUSE_FROM apfstar_test_pch)
   if(name MATCHES "_fcl_test$")
     target_link_libraries(${name} PRIVATE fcl)
   endif()
