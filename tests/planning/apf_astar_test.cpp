@@ -60,17 +60,27 @@ TEST(VirtualTargets, CandidatesAreWithinTheLimitsFreeDistinctAndSeeded) {
   }
 }
 
+/// Free space, a minimum recorded at the start with its virtual-target candidates.
+struct FreeSpaceMinimum {
+  Problem p;
+  EscapeMemory memory;
+  FreeSpaceMinimum() {
+    Joints start, goal;
+    start << 0.5, 0.2, 0.1, 0.3, 0.4, 0.0;
+    goal << -0.5, 0.4, -0.1, 0.0, 0.2, 1.0;
+    p = test::make_problem(start, goal, {});
+    const JointPotential u(*p.model, p.goal, p.goal_position_m, potential_params(p.settings));
+    std::mt19937_64 rng(1);
+    memory.minima.push_back({start, u.value(start), virtual_target_candidates(p, u, start, rng)});
+  }
+};
+
 TEST(VirtualTargets, TriesTheCandidatesThatSeeTheGoalFirstShortestDetourFirstAndEachOnce) {
   // Free space: every candidate sees the goal and is reached straight, so the order is the
   // detour order, and every candidate comes exactly once.
-  Joints start, goal;
-  start << 0.5, 0.2, 0.1, 0.3, 0.4, 0.0;
-  goal << -0.5, 0.4, -0.1, 0.0, 0.2, 1.0;
-  Problem p = test::make_problem(start, goal, {});
-  const JointPotential u(*p.model, p.goal, p.goal_position_m, potential_params(p.settings));
-  std::mt19937_64 rng(1);
-  EscapeMemory memory;
-  memory.minima.push_back({start, u.value(start), virtual_target_candidates(p, u, start, rng)});
+  FreeSpaceMinimum f;
+  const Problem& p = f.p;
+  EscapeMemory& memory = f.memory;
   const std::size_t n = memory.minima[0].candidates.size();
   double last = 0.0;
   std::vector<int> seen;
@@ -88,14 +98,9 @@ TEST(VirtualTargets, TriesTheCandidatesThatSeeTheGoalFirstShortestDetourFirstAnd
 }
 
 TEST(VirtualTargets, SkipsCandidatesNearKnownMinimaAndFailedTargets) {
-  Joints start, goal;
-  start << 0.5, 0.2, 0.1, 0.3, 0.4, 0.0;
-  goal << -0.5, 0.4, -0.1, 0.0, 0.2, 1.0;
-  Problem p = test::make_problem(start, goal, {});
-  const JointPotential u(*p.model, p.goal, p.goal_position_m, potential_params(p.settings));
-  std::mt19937_64 rng(1);
-  EscapeMemory memory;
-  memory.minima.push_back({start, u.value(start), virtual_target_candidates(p, u, start, rng)});
+  FreeSpaceMinimum f;
+  const Problem& p = f.p;
+  EscapeMemory& memory = f.memory;
   // The candidate that would come first is a known failure; the second is another minimum.
   EscapeMemory probe = memory;
   const int first = next_virtual_target(p, probe, 0);
