@@ -25,7 +25,10 @@ inline Run run_apfstar(const std::string& args) {
   static int counter = 0;
   const std::string base = std::filesystem::temp_directory_path().string() + "/apfstar_run_" +
                            std::to_string(::getpid()) + "_" + std::to_string(counter++);
-  const std::string cmd = std::string(APFSTAR_BINARY) + " " + args + " >" + base + ".out 2>" + base + ".err";
+  // APFSTAR_WRAPPER runs the binary under a tool, e.g. valgrind (scripts/memcheck.sh).
+  const char* wrapper = std::getenv("APFSTAR_WRAPPER");
+  const std::string cmd = (wrapper ? std::string(wrapper) + " " : std::string()) + APFSTAR_BINARY + " " + args +
+                          " >" + base + ".out 2>" + base + ".err";
   const int raw = std::system(cmd.c_str());
   Run r;
   if (WIFEXITED(raw)) r.status = WEXITSTATUS(raw);
