@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Builds the libFuzzer targets with clang (ASan + UBSan) and runs each for SECONDS (default 600).
-# Usage: scripts/fuzz.sh [SECONDS] [target...]   targets: scenario robot path cli
+# Usage: scripts/fuzz.sh [SECONDS] [target...]   targets: scenario robot path cli urdf
 # New inputs go to build/fuzz/corpus/NAME (the committed seeds in fuzz/corpus/NAME are not
 # touched); crashes are written to build/fuzz/crash-NAME-* and make the script fail.
 set -euo pipefail
@@ -8,7 +8,7 @@ cd "$(dirname "$0")/.."
 seconds="${1:-600}"
 shift || true
 targets=("$@")
-[ ${#targets[@]} -eq 0 ] && targets=(scenario robot path cli)
+[ ${#targets[@]} -eq 0 ] && targets=(scenario robot path cli urdf)
 CXX=clang++ cmake -S . -B build/fuzz -DAPFSTAR_FUZZ=ON -DAPFSTAR_SANITIZE=ON -DAPFSTAR_BUILD_TESTS=OFF \
   -DAPFSTAR_BUILD_BENCH=OFF -DCMAKE_BUILD_TYPE=RelWithDebInfo >/dev/null
 cmake --build build/fuzz -j"$(nproc)" --target $(printf '%s_fuzz ' "${targets[@]}")

@@ -29,7 +29,7 @@ void add_ik(CLI::App& app, Action& action) {
   sub->add_option("--reference-deg", o->reference_deg,
                   "Reference configuration in degrees; the solution closest to it comes first")
       ->capture_default_str();
-  sub->add_option("--robot", o->robot, "Built-in robot name or robot file (YAML)")->capture_default_str();
+  sub->add_option("--robot", o->robot, "Built-in robot name or robot file (YAML, or URDF: *.urdf)")->capture_default_str();
   sub->add_flag("--json", o->json, "Print JSON: solutions (6-vectors in radians, preferred first)");
   sub->callback([o, &action] {
     action = [o] {

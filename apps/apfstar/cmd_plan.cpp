@@ -135,7 +135,9 @@ int run(const Options& o) {
   for (const auto& [file, text] : export_files) write_file_atomically(file, text);
   std::string view_note;
   if (!o.no_view) {
-    if (view_page_available()) {
+    if (scenario.robot.chain) {
+      view_note = " (no view.html: the viewer draws DH robots only, not URDF joint-origin chains)";
+    } else if (view_page_available()) {
       write_file_atomically(o.out + "/view.html",
                             render_view_html(scenario, {view_path_from_report(report, report_path)}));
       view_note = ", " + o.out + "/view.html";

@@ -10,13 +10,9 @@ namespace apfstar {
 namespace {
 
 /// Largest distance of any point of `c` from joint j's axis (j = 0..5 turns frames j+1..6), in
-/// every configuration: along the chain from the axis, d_{j+1} runs along the axis itself and
-/// adds nothing; every later link adds at most its length; then the capsule's own offset.
+/// every configuration, for DH and joint-origin chains alike (robot.hpp).
 double motion_bound(const Robot& robot, const LinkCapsule& c, int j) {
-  if (c.frame <= j) return 0.0;
-  double r = std::fabs(robot.joints[j].a_m);
-  for (int m = j + 1; m < c.frame; ++m) r += std::hypot(robot.joints[m].a_m, robot.joints[m].d_m);
-  return r + std::max(c.start_m.norm(), c.end_m.norm());
+  return joint_motion_bound_m(robot, c, j);
 }
 
 }  // namespace

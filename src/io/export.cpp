@@ -518,7 +518,8 @@ std::string export_text(ExportFormat format, const ExportSource& source) {
   // joint velocity at the samples).
   double peak_m_s = 0.0;
   for (const TrajectoryState& s : samples) {
-    const Jacobian6 jac = flange_jacobian(model.kinematics().frames(s.position_rad));
+    const Jacobian6 jac =
+        flange_jacobian(model.kinematics(), model.kinematics().frames(s.position_rad));
     peak_m_s = std::max(peak_m_s, (jac.topRows<3>() * s.velocity_rad_s).norm());
   }
   RapidSettings rs;

@@ -1,10 +1,12 @@
 #include "apfstar/io/robot_file.hpp"
 
+#include <cctype>
 #include <cmath>
 #include <map>
 #include <optional>
 
-#include "yaml_fields.hpp"
+#include "apfstar/io/urdf_file.hpp"
+#include "robot_fields.hpp"
 
 namespace apfstar {
 namespace {
@@ -38,17 +40,6 @@ double rate(const Field& f, const std::string& deg_key, const std::string& rad_k
   if (f.has(deg_key)) return deg_to_rad(f[deg_key].positive());
   if (f.has(rad_key)) return f[rad_key].positive();
   return fallback;
-}
-
-LinkCapsule capsule(const Field& f, int max_frame) {
-  f.only_keys({"name", "frame", "from", "to", "radius"});
-  LinkCapsule c;
-  c.name = f.has("name") ? f["name"].text() : std::string();
-  c.frame = f.has("frame") ? f["frame"].integer(0, max_frame) : 0;
-  c.start_m = f["from"].vec3();
-  c.end_m = f["to"].vec3();
-  c.radius_m = f["radius"].positive();
-  return c;
 }
 
 Robot parse_robot(const std::string& text, const std::string& name);
@@ -86,55 +77,87 @@ Robot parse_robot(const std::string& text, const std::string& name) {
     out.max_velocity_rad_s = rate(j, "max_velocity_deg_s", "max_velocity", deg_to_rad(180.0));
     out.max_acceleration_rad_s2 = rate(j, "max_acceleration_deg_s2", "max_acceleration", deg_to_rad(720.0));
   }
-  std::map<std::string, int> by_name;
-  if (root.has("capsules")) {
-    const Field caps = root["capsules"];
-    for (std::size_t i = 0; i < caps.size(); ++i) {
-      LinkCapsule c = capsule(caps.at(i), kDof);
-      if (c.frame == 0) caps.at(i)["frame"].fail("moving capsules belong to frames 1..6");
-      if (c.name.empty()) c.name = "capsule_" + std::to_string(i + 1);
-      if (by_name.count(c.name)) caps.at(i)["name"].fail("duplicate capsule name '" + c.name + "'");
-      by_name[c.name] = static_cast<int>(i);
-      r.capsules.push_back(c);
-    }
-  }
-  if (root.has("base_column")) {
-    r.base_column = capsule(root["base_column"], 0);
-    if (r.base_column.name.empty()) r.base_column.name = "base";
-  } else {
-    r.base_column = {"base", 0, Vec3::Zero(), Vec3::Zero(), 1e-3};
-  }
-  if (root.has("self_collision")) {
-    const Field pairs = root["self_collision"];
-    for (std::size_t i = 0; i < pairs.size(); ++i) {
-      const Field p = pairs.at(i);
-      if (p.size() != 2) p.fail("expected a pair of capsule names");
-      // -1 stands for the base column, which is named like a capsule.
-      std::array<int, 2> ids{};
-      for (std::size_t k = 0; k < 2; ++k) {
-        const std::string n = p.at(k).text();
-        const auto it = by_name.find(n);
-        if (n == r.base_column.name) {
-          ids[k] = -1;
-        } else if (it == by_name.end()) {
-          p.at(k).fail("no capsule is named '" + n + "'");
-        } else {
-          ids[k] = it->second;
-        }
-      }
-      if (ids[0] == ids[1]) p.fail("a capsule cannot collide with itself");
-      if (ids[0] < 0 || ids[1] < 0) {
-        r.base_collision_capsules.push_back(std::max(ids[0], ids[1]));
-      } else {
-        r.self_collision_pairs.push_back(ids);
-      }
-    }
-  }
+  if (root.has("capsules")) io::read_capsules(root["capsules"], r);
+  r.base_column = root.has("base_column") ? io::read_base_column(root["base_column"]) : io::default_base_column();
+  if (root.has("self_collision")) io::read_self_collision(root["self_collision"], r);
   return r;
 }
 }  // namespace
 
+namespace io {
+
+LinkCapsule read_capsule(const Field& f, int max_frame) {
+  f.only_keys({"name", "frame", "from", "to", "radius"});
+  LinkCapsule c;
+  c.name = f.has("name") ? f["name"].text() : std::string();
+  c.frame = f.has("frame") ? f["frame"].integer(0, max_frame) : 0;
+  c.start_m = f["from"].vec3();
+  c.end_m = f["to"].vec3();
+  c.radius_m = f["radius"].positive();
+  return c;
+}
+
+void read_capsules(const Field& caps, Robot& r) {
+  std::map<std::string, int> by_name;
+  for (std::size_t i = 0; i < caps.size(); ++i) {
+    LinkCapsule c = read_capsule(caps.at(i), kDof);
+    if (c.frame == 0) caps.at(i)["frame"].fail("moving capsules belong to frames 1..6");
+    if (c.name.empty()) c.name = "capsule_" + std::to_string(i + 1);
+    if (by_name.count(c.name)) caps.at(i)["name"].fail("duplicate capsule name '" + c.name + "'");
+    by_name[c.name] = static_cast<int>(i);
+    r.capsules.push_back(c);
+  }
+}
+
+LinkCapsule read_base_column(const Field& f) {
+  LinkCapsule c = read_capsule(f, 0);
+  if (c.name.empty()) c.name = "base";
+  return c;
+}
+
+LinkCapsule default_base_column() { return {"base", 0, Vec3::Zero(), Vec3::Zero(), 1e-3}; }
+
+void read_self_collision(const Field& pairs, Robot& r) {
+  std::map<std::string, int> by_name;
+  for (std::size_t i = 0; i < r.capsules.size(); ++i) by_name[r.capsules[i].name] = static_cast<int>(i);
+  for (std::size_t i = 0; i < pairs.size(); ++i) {
+    const Field p = pairs.at(i);
+    if (p.size() != 2) p.fail("expected a pair of capsule names");
+    // -1 stands for the base column, which is named like a capsule.
+    std::array<int, 2> ids{};
+    for (std::size_t k = 0; k < 2; ++k) {
+      const std::string n = p.at(k).text();
+      const auto it = by_name.find(n);
+      if (n == r.base_column.name) {
+        ids[k] = -1;
+      } else if (it == by_name.end()) {
+        p.at(k).fail("no capsule is named '" + n + "'");
+      } else {
+        ids[k] = it->second;
+      }
+    }
+    if (ids[0] == ids[1]) p.fail("a capsule cannot collide with itself");
+    if (ids[0] < 0 || ids[1] < 0) {
+      r.base_collision_capsules.push_back(std::max(ids[0], ids[1]));
+    } else {
+      r.self_collision_pairs.push_back(ids);
+    }
+  }
+}
+
+}  // namespace io
+
+namespace {
+bool has_urdf_suffix(const std::string& file) {
+  if (file.size() < 5) return false;
+  std::string ext = file.substr(file.size() - 5);
+  for (char& ch : ext) ch = static_cast<char>(std::tolower(static_cast<unsigned char>(ch)));
+  return ext == ".urdf";
+}
+}  // namespace
+
 Robot load_robot_file(const std::string& file) {
+  if (has_urdf_suffix(file)) return load_urdf_file(file);
   return parse_robot_text(io::read_text_file(file), file);
 }
 

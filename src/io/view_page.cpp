@@ -74,6 +74,11 @@ json vec_json(const Eigen::Ref<const Eigen::VectorXd>& v) {
 /// Every capsule of the collision model (links, base column, tool) and the DH constants that
 /// the page's forward kinematics uses: the very numbers of ForwardKinematics.
 json robot_json(const Robot& robot, const std::optional<ToolCapsule>& tool, const std::vector<Sphere>& obstacles) {
+  // The page's kinematics is DH (viewer/src/kinematics.js).
+  if (robot.chain) {
+    throw InputError("robot '" + robot.name +
+                     "': the viewer draws DH robots only, not URDF joint-origin chains");
+  }
   const CollisionModel model(robot, {}, tool);
   const ForwardKinematics& fk = model.kinematics();
   json r;

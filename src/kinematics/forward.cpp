@@ -7,6 +7,21 @@
 namespace apfstar {
 
 ForwardKinematics::ForwardKinematics(const Robot& robot) {
+  if (robot.chain) {
+    chain_ = true;
+    tip_ = robot.chain->tip;
+    for (int i = 0; i < kDof; ++i) {
+      origin_[i] = robot.chain->joints[i].origin;
+      axis_[i] = robot.chain->joints[i].axis.normalized();
+      axis_point_[i] = Vec3::Zero();
+      axis_dir_[i] = axis_[i];
+    }
+    // Frame 6 = child of joint 6 * tip, so joint 6's axis in frame 6 is the inverse tip's image.
+    const Mat3 back = tip_.rotation.transpose();
+    axis_point_[kDof - 1] = -(back * tip_.origin_m);
+    axis_dir_[kDof - 1] = back * axis_[kDof - 1];
+    return;
+  }
   for (int i = 0; i < kDof; ++i) {
     const DhJoint& j = robot.joints[i];
     d_m[i] = j.d_m;
@@ -20,6 +35,10 @@ ForwardKinematics::ForwardKinematics(const Robot& robot) {
 }
 
 void ForwardKinematics::frames(const Joints& q, FrameSet& out) const {
+  if (chain_) {
+    chain_frames(q, out);
+    return;
+  }
   double ct[kDof], st[kDof];
   for (int i = 0; i < kDof; ++i) sincos_fast(q[i] + offset_rad[i], st[i], ct[i]);
   out[0].rotation.setIdentity();
@@ -36,6 +55,36 @@ void ForwardKinematics::frames(const Joints& q, FrameSet& out) const {
     f.rotation.col(2) = cos_alpha[i] * z - sin_alpha[i] * yr;
     f.origin_m = out[i].origin_m + d_m[i] * z + a_m[i] * xr;
   }
+}
+
+void ForwardKinematics::chain_frames(const Joints& q, FrameSet& out) const {
+  out[0].rotation.setIdentity();
+  out[0].origin_m.setZero();
+  for (int i = 0; i < kDof; ++i) {
+    double s, c;
+    sincos_fast(q[i], s, c);
+    const Frame& parent = out[i];
+    const Mat3 b = parent.rotation * origin_[i].rotation;
+    // b * Rot(k, q) by Rodrigues: c b + s b [k]x + (1 - c) (b k) k^T.
+    const Vec3& k = axis_[i];
+    const Vec3 bk = b * k;
+    Mat3 r = c * b + ((1.0 - c) * bk) * k.transpose();
+    r.col(0) += s * (k.z() * b.col(1) - k.y() * b.col(2));
+    r.col(1) += s * (k.x() * b.col(2) - k.z() * b.col(0));
+    r.col(2) += s * (k.y() * b.col(0) - k.x() * b.col(1));
+    Frame& f = out[i + 1];
+    f.origin_m = parent.origin_m + parent.rotation * origin_[i].origin_m;
+    f.rotation = r;
+  }
+  Frame& last = out[kDof];
+  last.origin_m = last.apply(tip_.origin_m);
+  last.rotation = last.rotation * tip_.rotation;
+}
+
+JointAxis ForwardKinematics::joint_axis(const FrameSet& frames, int j) const {
+  if (!chain_) return {frames[j].origin_m, frames[j].rotation.col(2)};
+  const Frame& f = frames[j + 1];
+  return {f.apply(axis_point_[j]), f.rotation * axis_dir_[j]};
 }
 
 FrameSet ForwardKinematics::frames(const Joints& q) const {

@@ -114,6 +114,8 @@ bool is_right_angle(double alpha, double& sign) {
 }  // namespace
 
 std::optional<ClosedFormIk> ClosedFormIk::create(const Robot& robot) {
+  // The closed form reads DH numbers; a joint-origin chain (URDF) uses the numeric IK.
+  if (robot.chain) return std::nullopt;
   const auto& j = robot.joints;
   ClosedFormIk ik;
   if (!is_right_angle(j[0].alpha_rad, ik.s_alpha1_)) return std::nullopt;
@@ -521,6 +523,14 @@ std::string describe_unreachable(const Robot& robot, const Vec3& position_m) {
     dist = (p - Vec3(0, 0, j[0].d_m)).norm();
     for (int i = 0; i < kDof; ++i) reach += std::hypot(j[i].a_m, i == 0 ? 0.0 : j[i].d_m);
     where = "from the base at the height of joint 2";
+    if (robot.chain) {
+      // From joint 1's child origin (fixed: joint 1 turns about it), the link origins' lengths.
+      const auto& c = *robot.chain;
+      dist = (p - c.joints[0].origin.origin_m).norm();
+      reach = c.tip.origin_m.norm();
+      for (int i = 1; i < kDof; ++i) reach += c.joints[i].origin.origin_m.norm();
+      where = "from the origin of joint 1";
+    }
   }
   if (!p.allFinite()) {
     std::snprintf(buf, sizeof buf, "position (%g, %g, %g) is not a finite point", p.x(), p.y(),

@@ -55,7 +55,7 @@ struct Solver {
   /// limit whose step would push through it are taken out (their column zeroed) and the step
   /// recomputed, so that the others do the work instead of the clamp undoing it.
   Joints step(const Joints& q, const Vec6& e_in, double lambda) const {
-    Jacobian6 j = flange_jacobian(frames);
+    Jacobian6 j = flange_jacobian(fk, frames);
     Vec6 e = e_in;
     const double n = e.norm();
     if (n > settings.max_error_step) e *= settings.max_error_step / n;
@@ -88,7 +88,7 @@ struct Solver {
   Joints null_space_pull(const Joints& q, const Joints& seed) const {
     Joints pull = Joints::Zero();
     if (settings.null_space_gain <= 0) return pull;
-    const PositionJacobian jp = flange_jacobian(frames).topRows<3>();
+    const PositionJacobian jp = flange_jacobian(fk, frames).topRows<3>();
     const Eigen::LDLT<Mat3> exact(jp * jp.transpose());
     if (exact.info() != Eigen::Success || exact.vectorD().minCoeff() < 1e-8) return pull;
     const Joints toward = settings.null_space_gain * (seed - q);

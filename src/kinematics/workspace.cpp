@@ -11,7 +11,9 @@ WorkspaceBounds sample_workspace(const Robot& robot, std::int64_t samples, std::
   const ForwardKinematics fk(robot);
   const Joints lo = robot.lower_limits();
   const Joints span = robot.upper_limits() - lo;
-  const Vec3 shoulder(0, 0, robot.joints[0].d_m);
+  // Joint 1's child origin: a fixed point (joint 1 turns about it); for DH at height d1.
+  const Vec3 shoulder =
+      robot.chain ? robot.chain->joints[0].origin.origin_m : Vec3(0, 0, robot.joints[0].d_m);
   std::mt19937_64 rng(seed);
   WorkspaceBounds b;
   FrameSet frames;

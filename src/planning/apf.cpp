@@ -34,7 +34,7 @@ Joints classical_joint_force(const ForwardKinematics& fk, const CartesianPotenti
   FrameSet frames;
   fk.frames(q, frames);
   const Vec3& x = frames[kDof].origin_m;
-  return point_jacobian(frames, kDof, x).transpose() * field.force(x);
+  return point_jacobian(fk, frames, kDof, x).transpose() * field.force(x);
 }
 
 GoalConnectRule goal_connect_rule(const PlannerSettings& s) {

@@ -22,12 +22,14 @@ Repulsion repulsion(double d, const PotentialParams& p) {
   return {0.5 * p.k_repulsive * excess * excess, -p.k_repulsive * excess / (dd * dd)};
 }
 
-/// J_p^T u for a point fixed on DH frame `link`: sum over joints i < link of
-/// (z_i x (p - o_i)) . u = z_i . ((p - o_i) x u). Adds scale times it to `out`.
-void add_point_gradient(const FrameSet& frames, int link, const Vec3& point_m, const Vec3& u,
-                        double scale, Joints& out) {
+/// J_p^T u for a point fixed on frame `link`: sum over joints i < link of
+/// (z_i x (p - o_i)) . u = z_i . ((p - o_i) x u), with z_i, o_i joint i's axis (for DH, z and
+/// origin of frame i). Adds scale times it to `out`.
+void add_point_gradient(const ForwardKinematics& fk, const FrameSet& frames, int link,
+                        const Vec3& point_m, const Vec3& u, double scale, Joints& out) {
   for (int i = 0; i < link && i < kDof; ++i) {
-    out[i] += scale * frames[i].rotation.col(2).dot((point_m - frames[i].origin_m).cross(u));
+    const JointAxis a = fk.joint_axis(frames, i);
+    out[i] += scale * a.direction.dot((point_m - a.point_m).cross(u));
   }
 }
 
@@ -114,8 +116,8 @@ double JointPotential::evaluate(const Joints& q, Joints* gradient) const {
       const double wn = w.norm();
       if (!(wn > 0.0)) return;
       const Vec3 unit = w / wn;
-      if (first_frame >= 0) add_point_gradient(frames, first_frame, sd.on_first_m, unit, r.slope, pair_grad);
-      if (second_frame >= 0) add_point_gradient(frames, second_frame, sd.on_second_m, unit, -r.slope, pair_grad);
+      if (first_frame >= 0) add_point_gradient(model_->kinematics(), frames, first_frame, sd.on_first_m, unit, r.slope, pair_grad);
+      if (second_frame >= 0) add_point_gradient(model_->kinematics(), frames, second_frame, sd.on_second_m, unit, -r.slope, pair_grad);
     }
   };
   for (const int i : model_->obstacle_capsules()) {
@@ -139,7 +141,7 @@ double JointPotential::evaluate(const Joints& q, Joints* gradient) const {
   if constexpr (kWithGradient) {
     // J_ee^T e, the flange's position Jacobian transposed times the error.
     Joints jte = Joints::Zero();
-    add_point_gradient(frames, kDof, frames[kDof].origin_m, e, 1.0, jte);
+    add_point_gradient(model_->kinematics(), frames, kDof, frames[kDof].origin_m, e, 1.0, jte);
     // grad rho = n |e|^(n-2) J_ee^T e (zero at e = 0 for n > 1; n <= 1 has no gradient there).
     double rho_slope = 0.0;
     if (n == 2.0) {

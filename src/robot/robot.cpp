@@ -1,6 +1,51 @@
 #include "apfstar/robot/robot.hpp"
 
+#include <algorithm>
+#include <cmath>
+
 namespace apfstar {
+namespace {
+
+/// Distance of `x` from the line through `p` along the unit vector `u`.
+double line_distance_m(const Vec3& x, const Vec3& p, const Vec3& u) {
+  const Vec3 w = x - p;
+  return (w - w.dot(u) * u).norm();
+}
+
+/// DH: along the chain from joint j's axis, d_{j+1} runs along the axis itself and adds
+/// nothing; every later link adds at most its length; then the capsule's own offset.
+double dh_motion_bound_m(const Robot& robot, const LinkCapsule& c, int j) {
+  double r = std::fabs(robot.joints[j].a_m);
+  for (int m = j + 1; m < c.frame; ++m) r += std::hypot(robot.joints[m].a_m, robot.joints[m].d_m);
+  return r + std::max(c.start_m.norm(), c.end_m.norm());
+}
+
+/// Chain: joint j's axis is fixed in frame j+1 (through the child origin, along axis_j). A point
+/// of frame f is reached from that origin through the link origins j+2..f, each a fixed vector
+/// in its parent frame, so by the triangle inequality its distance from the axis is at most the
+/// first origin's (constant) distance from the axis plus the later origins' lengths plus the
+/// point's distance from frame f's link origin.
+double chain_motion_bound_m(const JointChain& chain, const LinkCapsule& c, int j) {
+  // A point given in frame 6 sits at tip.apply(x) in joint 6's child frame.
+  const auto in_link = [&](const Vec3& x) { return c.frame == kDof ? chain.tip.apply(x) : x; };
+  const Vec3 axis = chain.joints[j].axis;
+  if (c.frame == j + 1) {
+    // Capsule on the joint's own child link: exact over the segment (distance to a line is
+    // convex, so its maximum is at an end point).
+    return std::max(line_distance_m(in_link(c.start_m), Vec3::Zero(), axis),
+                    line_distance_m(in_link(c.end_m), Vec3::Zero(), axis));
+  }
+  double r = line_distance_m(chain.joints[j + 1].origin.origin_m, Vec3::Zero(), axis);
+  for (int m = j + 2; m < c.frame; ++m) r += chain.joints[m].origin.origin_m.norm();
+  return r + std::max(in_link(c.start_m).norm(), in_link(c.end_m).norm());
+}
+
+}  // namespace
+
+double joint_motion_bound_m(const Robot& robot, const LinkCapsule& c, int j) {
+  if (c.frame <= j) return 0.0;
+  return robot.chain ? chain_motion_bound_m(*robot.chain, c, j) : dh_motion_bound_m(robot, c, j);
+}
 
 Joints Robot::lower_limits() const {
   Joints q;

@@ -23,7 +23,7 @@ TEST(Jacobian, FlangeJacobianMatchesFiniteDifferences) {
   const double h = 1e-6;
   for (int k = 0; k < test::scaled(2000); ++k) {
     const Joints q = test::random_joints(robot, rng);
-    const Jacobian6 j = flange_jacobian(fk.frames(q));
+    const Jacobian6 j = flange_jacobian(fk, fk.frames(q));
     for (int i = 0; i < kDof; ++i) {
       Joints qp = q, qm = q;
       qp[i] += h;
@@ -47,7 +47,7 @@ TEST(Jacobian, PointJacobianOfAPointFixedOnEachLink) {
     const FrameSet f = fk.frames(q);
     const int link = k % (kDof + 1);
     const Vec3 local(u(rng), u(rng), u(rng));
-    const PositionJacobian j = point_jacobian(f, link, f[link].apply(local));
+    const PositionJacobian j = point_jacobian(fk, f, link, f[link].apply(local));
     for (int i = 0; i < kDof; ++i) {
       Joints qp = q, qm = q;
       qp[i] += h;
@@ -64,7 +64,7 @@ TEST(Jacobian, PointJacobianOfAPointFixedOnEachLink) {
 TEST(Jacobian, PointJacobianOfTheFlangeIsTheLinearPartOfTheGeometricOne) {
   const ForwardKinematics fk(irb120());
   const FrameSet f = fk.frames((Joints() << 0.1, -0.4, 0.3, 1.0, -0.7, 2.0).finished());
-  EXPECT_LT((point_jacobian(f, kDof, f[kDof].origin_m) - flange_jacobian(f).topRows<3>()).norm(),
+  EXPECT_LT((point_jacobian(fk, f, kDof, f[kDof].origin_m) - flange_jacobian(fk, f).topRows<3>()).norm(),
             1e-15);
 }
 

@@ -1,4 +1,5 @@
-// Forward kinematics of the DH chain (the paper's Eqs. 1-2).
+// Forward kinematics of the DH chain (the paper's Eqs. 1-2), or of a robot's general
+// joint-origin chain (Robot::chain, from a URDF file): one branch per call, not per joint.
 #pragma once
 
 #include <array>
@@ -12,6 +13,12 @@ namespace apfstar {
 /// Frames 0..6 in the base frame: [0] is the base (identity), [6] the flange.
 using FrameSet = std::array<Frame, kDof + 1>;
 
+/// The line a joint turns about, in the base frame.
+struct JointAxis {
+  Vec3 point_m;
+  Vec3 direction;  ///< unit
+};
+
 /// Precomputed DH constants of a robot, so the hot loop does no trigonometry on alpha.
 struct ForwardKinematics {
   explicit ForwardKinematics(const Robot& robot);
@@ -24,8 +31,24 @@ struct ForwardKinematics {
   [[nodiscard]] Vec3 flange_position(const Joints& q) const;
   /// Batch form: the flange position of each configuration; out.size() == qs.size().
   void flange_positions(std::span<const Joints> qs, std::span<Vec3> out) const;
+  /// Joint j's axis (0-based) given this configuration's frames: for DH, z of frame j through
+  /// its origin; for a chain, the joint's axis through the origin of its child frame j+1.
+  [[nodiscard]] JointAxis joint_axis(const FrameSet& frames, int j) const;
+  /// True for a general chain (then the DH arrays below are zero and unused).
+  [[nodiscard]] bool is_chain() const { return chain_; }
 
   std::array<double, kDof> d_m{}, a_m{}, cos_alpha{}, sin_alpha{}, offset_rad{};
+
+ private:
+  void chain_frames(const Joints& q, FrameSet& out) const;
+
+  bool chain_ = false;
+  std::array<Frame, kDof> origin_{};
+  std::array<Vec3, kDof> axis_{};
+  Frame tip_;
+  // Joint j's axis in the coordinates of frame j+1 (differs from axis_ only for joint 6 when
+  // the tip is not the identity).
+  std::array<Vec3, kDof> axis_point_{}, axis_dir_{};
 };
 
 }  // namespace apfstar

@@ -1,9 +1,14 @@
-// The immutable description of a 6-axis serial robot in standard DH (the paper's Eq. 1):
-//   T(i-1, i) = Rotz(theta_i) * Transz(d_i) * Transx(a_i) * Rotx(alpha_i),
-//   theta_i = q_i + offset_i  (q = 0 is the robot's home).
+// The immutable description of a 6-axis serial robot, in one of two kinematic forms:
+//  * standard DH (the paper's Eq. 1), the default:
+//      T(i-1, i) = Rotz(theta_i) * Transz(d_i) * Transx(a_i) * Rotx(alpha_i),
+//      theta_i = q_i + offset_i  (q = 0 is the robot's home);
+//  * a general joint-origin chain (Robot::chain, e.g. from a URDF file):
+//      T(i-1, i) = Origin_i * Rot(axis_i, q_i),  and frame 6 = T(0, 6) * Tip.
+// In both, joint i (1-based) moves frames i..6 and frame 0 is the base.
 #pragma once
 
 #include <array>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -33,9 +38,29 @@ struct LinkCapsule {
   double radius_m = 0.0;
 };
 
+/// One actuated revolute joint of a general chain: the child frame at q_i = 0 in the parent
+/// frame, and the unit axis, in the child frame, the joint turns about (through its origin).
+struct ChainJoint {
+  Frame origin;
+  Vec3 axis = Vec3::UnitZ();
+};
+
+/// A serial chain given by joint origins (URDF style). Frames 1..5 are the child link frames of
+/// joints 1..5; frame 6 is the child link frame of joint 6 times `tip` (the fixed joints after
+/// joint 6, identity if none), the flange. Fixed joints between revolute ones are folded into
+/// the next origin.
+struct JointChain {
+  std::array<ChainJoint, kDof> joints;
+  Frame tip;
+};
+
 struct Robot {
   std::string name;
+  /// Names, limits and rates of the six joints; the DH numbers (d, a, alpha, offset) only when
+  /// `chain` is empty (with a chain they are zero and unused).
   std::array<DhJoint, kDof> joints;
+  /// When set, the kinematics is this chain, not DH (ForwardKinematics branches on it).
+  std::optional<JointChain> chain;
   /// Moving link capsules, in chain order. Checked against obstacles (Eq. 5).
   std::vector<LinkCapsule> capsules;
   /// Pairs of indices into `capsules` checked for self-collision (Eq. 6).
@@ -51,6 +76,11 @@ struct Robot {
   /// Index of the first joint outside its limits, or -1.
   [[nodiscard]] int first_joint_outside_limits(const Joints& q, double tolerance_rad = 0.0) const;
 };
+
+/// Largest distance from joint j's axis (0-based; joint j moves frames j+1..6) of any point of
+/// capsule `c`, over all configurations: the per-joint rate of the certified motion check
+/// (metres per radian). 0 when the capsule's frame is not moved by joint j.
+[[nodiscard]] double joint_motion_bound_m(const Robot& robot, const LinkCapsule& c, int j);
 
 /// The ABB IRB120 of the paper's Table 1, with its collision capsules
 /// (see docs/paper-notes.md for the source of every number).
