@@ -1,7 +1,10 @@
 // The planners' shared budget: an iteration count (APF steps plus A* expansions) and a wall
-// clock, read every `kClockEvery` iterations so the hot loops rarely touch the clock.
+// clock. The clock is read at most every `kClockEvery` iterations so that cheap iterations rarely
+// touch it, and at every iteration while iterations are slow (an A* expansion in a tight cage, a
+// sanitizer build): the time budget is overrun by about one iteration at most, never by 32.
 #pragma once
 
+#include <algorithm>
 #include <chrono>
 #include <cstdint>
 
@@ -9,8 +12,11 @@ namespace apfstar {
 
 class PlanBudget {
  public:
-  /// The clock is read once per this many iterations (and on the first).
+  /// The clock is read at most once per this many iterations (and on the first).
   static constexpr std::int64_t kClockEvery = 32;
+  /// The stride between clock reads doubles (up to kClockEvery) while that many iterations take
+  /// less than this, and falls back to 1 when they take more.
+  static constexpr double kClockStrideS = 1e-3;
 
   PlanBudget(std::int64_t max_iterations, double time_limit_s)
       : max_iterations_(max_iterations),
@@ -21,9 +27,15 @@ class PlanBudget {
   /// spent; then iterations_spent() or time_spent() says which.
   bool spend() {
     if (iterations_ >= max_iterations_) return false;
-    if (iterations_ % kClockEvery == 0 && elapsed_s() > time_limit_s_) {
-      out_of_time_ = true;
-      return false;
+    if (iterations_ >= next_clock_) {
+      const double now_s = elapsed_s();
+      if (now_s > time_limit_s_) {
+        out_of_time_ = true;
+        return false;
+      }
+      stride_ = now_s - last_clock_s_ < kClockStrideS ? std::min(2 * stride_, kClockEvery) : 1;
+      last_clock_s_ = now_s;
+      next_clock_ = iterations_ + stride_;
     }
     ++iterations_;
     return true;
@@ -42,6 +54,9 @@ class PlanBudget {
   double time_limit_s_;
   std::chrono::steady_clock::time_point start_;
   std::int64_t iterations_ = 0;
+  std::int64_t next_clock_ = 0;  ///< the iteration count at which the clock is read next
+  std::int64_t stride_ = 1;
+  double last_clock_s_ = 0.0;
   bool out_of_time_ = false;
 };
 
