@@ -39,8 +39,9 @@ void ForwardKinematics::frames(const Joints& q, FrameSet& out) const {
     chain_frames(q, out);
     return;
   }
-  double ct[kDof], st[kDof];
-  for (int i = 0; i < kDof; ++i) sincos_fast(q[i] + offset_rad[i], st[i], ct[i]);
+  double theta[kDof], ct[kDof], st[kDof];
+  for (int i = 0; i < kDof; ++i) theta[i] = q[i] + offset_rad[i];
+  sincos_fast(theta, st, ct, kDof);
   out[0].rotation.setIdentity();
   out[0].origin_m.setZero();
   // frame_i = frame_{i-1} * Rotz(theta) * Transz(d) * Transx(a) * Rotx(alpha), column by column.
@@ -102,11 +103,53 @@ Frame ForwardKinematics::flange(const Joints& q) const {
 Vec3 ForwardKinematics::flange_position(const Joints& q) const { return flange(q).origin_m; }
 
 void ForwardKinematics::flange_positions(std::span<const Joints> qs, std::span<Vec3> out) const {
+  std::size_t k = 0;
+  if (!chain_) {
+    for (; k + kBatchWidth <= qs.size(); k += kBatchWidth) dh_flange_block(&qs[k], &out[k]);
+  }
   FrameSet f;
-  for (std::size_t k = 0; k < qs.size(); ++k) {
+  for (; k < qs.size(); ++k) {
     frames(qs[k], f);
     out[k] = f[kDof].origin_m;
   }
+}
+
+// kBatchWidth configurations side by side (structure of arrays): every statement of frames()
+// becomes a loop over the lanes, which the compiler turns into vector instructions, and the
+// sines and cosines of all lanes go through the vectorized sincos. Same operations in the same
+// order as frames(), so the results are identical to it, bit for bit (tested).
+void ForwardKinematics::dh_flange_block(const Joints* qs, Vec3* out) const {
+  constexpr std::size_t w_n = kBatchWidth;
+  double theta[kDof][w_n], st[kDof][w_n], ct[kDof][w_n];
+  for (int i = 0; i < kDof; ++i) {
+    for (std::size_t w = 0; w < w_n; ++w) theta[i][w] = qs[w][i] + offset_rad[i];
+  }
+  sincos_fast(&theta[0][0], &st[0][0], &ct[0][0], kDof * w_n);
+  // Columns x, y, z of the rotation and the origin; component c of lane w is [c][w].
+  double x[3][w_n], y[3][w_n], z[3][w_n], o[3][w_n];
+  for (int c = 0; c < 3; ++c) {
+    for (std::size_t w = 0; w < w_n; ++w) {
+      x[c][w] = c == 0 ? 1.0 : 0.0;
+      y[c][w] = c == 1 ? 1.0 : 0.0;
+      z[c][w] = c == 2 ? 1.0 : 0.0;
+      o[c][w] = 0.0;
+    }
+  }
+  for (int i = 0; i < kDof; ++i) {
+    const double d = d_m[i], a = a_m[i], ca = cos_alpha[i], sa = sin_alpha[i];
+    for (int c = 0; c < 3; ++c) {
+      for (std::size_t w = 0; w < w_n; ++w) {
+        const double xr = ct[i][w] * x[c][w] + st[i][w] * y[c][w];
+        const double yr = ct[i][w] * y[c][w] - st[i][w] * x[c][w];
+        o[c][w] = (o[c][w] + d * z[c][w]) + a * xr;
+        const double z_next = ca * z[c][w] - sa * yr;
+        y[c][w] = ca * yr + sa * z[c][w];
+        z[c][w] = z_next;
+        x[c][w] = xr;
+      }
+    }
+  }
+  for (std::size_t w = 0; w < w_n; ++w) out[w] = Vec3(o[0][w], o[1][w], o[2][w]);
 }
 
 }  // namespace apfstar

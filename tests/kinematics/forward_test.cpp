@@ -87,9 +87,15 @@ TEST(ForwardKinematics, BatchEqualsOneByOne) {
   std::mt19937_64 rng(7);
   std::vector<Joints> qs(257);
   for (auto& q : qs) q = test::random_joints(robot, rng);
-  std::vector<Vec3> out(qs.size());
-  fk.flange_positions(qs, out);
-  for (std::size_t k = 0; k < qs.size(); ++k) EXPECT_EQ(out[k], fk.flange_position(qs[k]));
+  // Bit for bit, for every length (whole vectorized blocks and each remainder), angles beyond
+  // +-360 deg included (the wrist's range) and one out of the fast sine's range.
+  qs[5][5] = 7.0;
+  qs[9][0] = 2e5;
+  for (std::size_t n = 0; n <= qs.size(); n += (n < 12 ? 1 : 61)) {
+    std::vector<Vec3> out(n);
+    fk.flange_positions(std::span(qs).first(n), out);
+    for (std::size_t k = 0; k < n; ++k) ASSERT_EQ(out[k], fk.flange_position(qs[k])) << n << " " << k;
+  }
 }
 
 TEST(FastTrig, WithinTwoUlpOfTheStandardLibrary) {

@@ -29,7 +29,8 @@ struct ForwardKinematics {
   /// The flange pose (frame 6).
   [[nodiscard]] Frame flange(const Joints& q) const;
   [[nodiscard]] Vec3 flange_position(const Joints& q) const;
-  /// Batch form: the flange position of each configuration; out.size() == qs.size().
+  /// Batch form: the flange position of each configuration; out.size() == qs.size(). DH robots
+  /// run kBatchWidth configurations at a time, vectorized (about twice as fast per configuration).
   void flange_positions(std::span<const Joints> qs, std::span<Vec3> out) const;
   /// Joint j's axis (0-based) given this configuration's frames: for DH, z of frame j through
   /// its origin; for a chain, the joint's axis through the origin of its child frame j+1.
@@ -41,6 +42,8 @@ struct ForwardKinematics {
 
  private:
   void chain_frames(const Joints& q, FrameSet& out) const;
+  static constexpr std::size_t kBatchWidth = 4;
+  void dh_flange_block(const Joints* qs, Vec3* out) const;
 
   bool chain_ = false;
   std::array<Frame, kDof> origin_{};
