@@ -1,5 +1,6 @@
 // Kinematics timings: forward kinematics against a naive Eigen 4x4 chain (with the ratio), the
-// batch flange positions, the closed-form IK of one pose, and the position-only rule.
+// batch flange positions (with the ratio to one by one), the Monte Carlo workspace, the
+// closed-form IK of one pose, and the position-only rule.
 // Inputs are precomputed from a seeded generator; results go through benchmark::DoNotOptimize.
 #include <benchmark/benchmark.h>
 
@@ -14,6 +15,7 @@
 #include "apfstar/kinematics/forward.hpp"
 #include "apfstar/kinematics/inverse.hpp"
 #include "apfstar/kinematics/inverse_numeric.hpp"
+#include "apfstar/kinematics/workspace.hpp"
 
 namespace {
 
@@ -99,6 +101,12 @@ void BM_FlangePositionsBatch(benchmark::State& state) {
       benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
 }
 BENCHMARK(BM_FlangePositionsBatch);
+
+/// The paper's Table 2 run: 20,000 seeded Monte Carlo samples (target: at most 5 ms).
+void BM_Workspace20000(benchmark::State& state) {
+  for (auto _ : state) benchmark::DoNotOptimize(sample_workspace(robot(), 20000, 1));
+}
+BENCHMARK(BM_Workspace20000)->Unit(benchmark::kMillisecond);
 
 const std::vector<Frame>& poses() {
   static const std::vector<Frame> ps = [] {
@@ -222,6 +230,12 @@ int main(int argc, char** argv) {
                 "+ std::sin/cos %.1f ns CPU (%.1f real); ratio naive/ours = %.2f CPU, %.2f real\n",
                 ours_cpu * 1e9, ours_real * 1e9, naive_cpu * 1e9, naive_real * 1e9,
                 naive_cpu / ours_cpu, naive_real / ours_real);
+    const auto batch = reporter.seconds.find("BM_FlangePositionsBatch");
+    if (batch != reporter.seconds.end() && batch->second.second > 0) {
+      const double per_config_cpu = batch->second.second / static_cast<double>(kInputs);
+      std::printf("batch flange positions: %.1f ns CPU per configuration; ratio one-by-one/batch = "
+                  "%.2f CPU\n", per_config_cpu * 1e9, ours_cpu / per_config_cpu);
+    }
   }
   benchmark::Shutdown();
   return 0;
