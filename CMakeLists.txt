@@ -23,6 +23,7 @@ find_package(ompl REQUIRED)  # the baselines (src/baselines/)
 # urdfdom (URDF robots, src/io/urdf_file.cpp): Debian ships its pkg-config file, not a CMake config.
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(URDFDOM REQUIRED IMPORTED_TARGET urdfdom)
+pkg_check_modules(TINYXML REQUIRED IMPORTED_TARGET tinyxml)  # urdfdom's XML reader, used directly too
 
 # Warnings are errors, for our own targets only.
 set(APFSTAR_WARNINGS -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion -Werror)
@@ -54,7 +55,7 @@ add_subdirectory(viewer)
 # lists are development names that Debian's runtime packages lack, and libompl brings them.
 list(GET OMPL_LIBRARIES 0 APFSTAR_OMPL_LIBRARY)
 target_include_directories(apfstar_lib SYSTEM PRIVATE ${OMPL_INCLUDE_DIR})
-target_link_libraries(apfstar_lib PRIVATE ${APFSTAR_OMPL_LIBRARY} PkgConfig::URDFDOM)
+target_link_libraries(apfstar_lib PRIVATE ${APFSTAR_OMPL_LIBRARY} PkgConfig::URDFDOM PkgConfig::TINYXML)
 
 # The command-line tool.
 file(GLOB APFSTAR_APP_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/apps/apfstar/*.cpp)

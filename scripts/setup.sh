@@ -7,7 +7,7 @@ packages=(
   build-essential cmake ninja-build pkg-config
   libeigen3-dev libyaml-cpp-dev nlohmann-json3-dev libcli11-dev
   libgtest-dev libgmock-dev libbenchmark-dev
-  libfcl-dev libompl-dev liburdfdom-dev
+  libfcl-dev libompl-dev liburdfdom-dev libtinyxml-dev
   librsvg2-bin
 )
 if [ "${APFSTAR_BROWSER:-1}" = "1" ]; then

@@ -1,6 +1,7 @@
 #include "apfstar/io/urdf_file.hpp"
 
 #include <console_bridge/console.h>
+#include <tinyxml.h>
 #include <urdf_parser/urdf_parser.h>
 
 #include <cmath>
@@ -224,10 +225,85 @@ void default_self_pairs(Robot& r) {
   }
 }
 
+/// TinyXML (under urdfdom) reads past the end of a multi-byte UTF-8 sequence cut short by the end
+/// of the text or by a NUL, so the text must be NUL-free UTF-8 before any XML parsing.
+void require_utf8(const std::string& xml, const Reporter& report) {
+  const auto byte = [&](std::size_t i) { return static_cast<unsigned char>(xml[i]); };
+  for (std::size_t i = 0; i < xml.size();) {
+    const unsigned char b = byte(i);
+    const std::size_t n = b < 0x80                 ? 1
+                          : b >= 0xC2 && b <= 0xDF ? 2
+                          : b >= 0xE0 && b <= 0xEF ? 3
+                          : b >= 0xF0 && b <= 0xF4 ? 4
+                                                   : 0;
+    bool ok = b != 0 && n > 0 && i + n <= xml.size();
+    for (std::size_t k = 1; ok && k < n; ++k) ok = (byte(i + k) & 0xC0) == 0x80;
+    if (!ok) {
+      report.fail("byte " + std::to_string(i + 1),
+                  b == 0 ? "a NUL byte; URDF is text" : "not UTF-8 text (an XML file's encoding)");
+    }
+    i += n;
+  }
+}
+
+/// urdfdom ties a joint's child link to its parent before it checks the tree, and when the links
+/// form a cycle and the check then fails, it cannot free them. So the joints' parent/child graph
+/// is checked first (with TinyXML, urdfdom's own XML reader): one parent per link, no cycle.
+void reject_cycles(const std::string& xml, const Reporter& report) {
+  TiXmlDocument doc;
+  doc.Parse(xml.c_str());
+  const TiXmlElement* robot = doc.Error() ? nullptr : doc.FirstChildElement("robot");
+  if (!robot) return;                                                    // urdfdom says why
+  std::map<std::string, std::pair<std::string, std::string>> parent_of;  // child: parent, joint
+  for (const TiXmlElement* j = robot->FirstChildElement("joint"); j;
+       j = j->NextSiblingElement("joint")) {
+    const TiXmlElement* parent = j->FirstChildElement("parent");
+    const TiXmlElement* child = j->FirstChildElement("child");
+    const char* joint = j->Attribute("name");
+    const char* parent_link = parent ? parent->Attribute("link") : nullptr;
+    const char* child_link = child ? child->Attribute("link") : nullptr;
+    if (!joint || !parent_link || !child_link) continue;  // urdfdom names the joint
+    const auto [at, fresh] = parent_of.emplace(child_link, std::make_pair(parent_link, joint));
+    if (!fresh) {
+      report.fail("joint '" + std::string(joint) + "'",
+                  "link '" + at->first + "' is already the child of joint '" + at->second.second +
+                      "'; a link has one parent");
+    }
+  }
+  for (const auto& [child, parent] : parent_of) {
+    std::string at = parent.first;
+    for (std::size_t steps = 0; steps < parent_of.size(); ++steps) {
+      if (at == child) {
+        report.fail("joint '" + parent.second + "'",
+                    "link '" + child + "' is its own ancestor (the joints form a cycle)");
+      }
+      const auto up = parent_of.find(at);
+      if (up == parent_of.end()) break;
+      at = up->second.first;
+    }
+  }
+}
+
+/// urdfdom's links hold their child links and joints by shared_ptr, and it accepts a link made
+/// its own descendant: such a cycle would never be freed. Cut every link's ties on the way out.
+struct CutTies {
+  urdf::ModelInterface& model;
+  ~CutTies() {
+    for (auto& entry : model.links_) {
+      entry.second->child_links.clear();
+      entry.second->child_joints.clear();
+      entry.second->parent_joint.reset();
+    }
+  }
+};
+
 Robot parse(const std::string& xml, const std::string& name,
             const std::optional<std::string>& collision_yaml, const std::string& collision_name) {
   const Reporter report{name};
+  require_utf8(xml, report);
+  reject_cycles(xml, report);
   const urdf::ModelInterfaceSharedPtr model = parse_model(xml, name);
+  const CutTies cut{*model};
   const urdf::LinkConstSharedPtr root = model->getRoot();
   if (!root) report.fail("<robot>", "no root link");
 
@@ -261,7 +337,10 @@ Robot parse(const std::string& xml, const std::string& name,
                                "folded in)");
     }
     link = model->getLink(j.child_link_name);
-    if (!link || placed.size() > model->links_.size()) report.fail(element, "no child link");
+    if (!link) report.fail(element, "no child link");
+    for (const Placed& p : placed) {
+      if (p.link == link) report.fail(element, "leads back to link '" + link->name + "' (a cycle)");
+    }
     placed.push_back({link, revolute, here});
   }
   if (revolute != kDof) {

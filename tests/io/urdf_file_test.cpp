@@ -125,10 +125,24 @@ INSTANTIATE_TEST_SUITE_P(
     ::testing::Values(
         Malformed{"NotXml", "this is not XML", {"not a valid URDF"}},
         Malformed{"Empty", "", {"not a valid URDF"}},
+        // TinyXML read past the end of a cut UTF-8 sequence (found by the fuzzer).
+        Malformed{"CutUtf8", "<robot name=\"a\"><link name=\"\xf0\x9f", {"byte 29", "UTF-8"}},
+        Malformed{"Latin1", "<robot name=\"caf\xe9\"/>", {"byte 17", "UTF-8"}},
+        Malformed{"Nul", std::string("<robot name=\"a\"/>") + std::string(1, '\0'), {"byte 18", "NUL"}},
         Malformed{"NoRobotElement", "<?xml version=\"1.0\"?><arm/>", {"not a valid URDF"}},
         Malformed{"UnknownParent",
                   irb120_urdf_with(R"(<parent link="link_2"/>)", R"(<parent link="link_9"/>)"),
                   {"not a valid URDF", "link_9"}},
+        Malformed{"Cycle",
+                  irb120_urdf_with(R"(<parent link="link_3"/>)", R"(<parent link="link_4"/>)"),
+                  {"joint 'joint_4'", "link 'link_4' is its own ancestor"}},  // urdfdom leaked it
+        Malformed{"LongCycle",
+                  irb120_urdf_with(R"(<parent link="link_1"/>)", R"(<parent link="link_5"/>)"),
+                  {"link 'link_2' is its own ancestor"}},
+        Malformed{
+            "TwoParents",
+            irb120_urdf_with(R"(<child link="tool0"/>)", R"(<child link="link_3"/>)"),
+            {"joint 'joint_6-tool0'", "link 'link_3' is already the child of joint 'joint_3'"}},
         Malformed{"MissingJoint",
                   irb120_urdf_with(R"(<parent link="link_4"/>)", R"(<parent link="link_3"/>)"),
                   {"link 'link_3'", "branches"}},
