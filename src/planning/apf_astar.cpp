@@ -98,7 +98,7 @@ bool EscapeMemory::near_failed_target(const Joints& q, double radius_rad) const 
   return false;
 }
 
-int next_virtual_target(const Problem& problem, EscapeMemory& memory, int minimum) {
+int next_virtual_target(const Problem& problem, EscapeMemory& memory, int minimum, PlanBudget* budget) {
   const PlannerSettings& s = problem.settings;
   KnownMinimum& km = memory.minima[minimum];
   auto& c = km.candidates;
@@ -106,14 +106,18 @@ int next_virtual_target(const Problem& problem, EscapeMemory& memory, int minimu
   const double tabu = deg_to_rad(s.tabu_radius_deg);
   const CollisionModel& model = *problem.model;
   using Sight = VirtualTarget::Sight;
+  // The segment checks below are no iterations: once the time is spent they are skipped (the
+  // search toward whichever target is chosen then ends at once, out of time).
   auto sight = [&](VirtualTarget& v) {
     if (v.goal_sight == Sight::kUnknown) {
+      if (budget && budget->out_of_time()) return false;
       v.goal_sight = check_segment(model, v.q, problem.goal, motion).collision_free ? Sight::kClear : Sight::kBlocked;
     }
     return v.goal_sight == Sight::kClear;
   };
   auto direct = [&](VirtualTarget& v) {
     if (v.direct == Sight::kUnknown) {
+      if (budget && budget->out_of_time()) return false;
       v.direct = check_segment(model, km.q, v.q, motion).collision_free ? Sight::kClear : Sight::kBlocked;
     }
     return v.direct == Sight::kClear;
@@ -219,7 +223,7 @@ PlanResult plan_apf_astar(const Problem& problem) {
     }
     bool escaped = false;
     while (!escaped) {
-      const int c = next_virtual_target(problem, memory, m);
+      const int c = next_virtual_target(problem, memory, m, &budget);
       AStarSettings a = escape;
       Joints target;
       if (c >= 0) {

@@ -191,12 +191,13 @@ TEST(PlannerHarness, AStartInCollisionIsReportedAndNothingIsPlanned) {
   }
 }
 
-/// The constant of the time bound: 50 ms, times APFSTAR_TIME_SLACK (default 1; 10 when the
-/// case scale is below 1, as in the sanitizer build, whose iterations are ten times slower).
+/// The constant of the time bound: 50 ms, times APFSTAR_TIME_SLACK (default 1; 20 when the
+/// case scale is below 1, as in the sanitizer build, whose collision checks are 10-50 times
+/// slower: OMPL's prm measured 0.6 s there for a 0.2 s budget).
 double time_slack_s() {
   if (const char* f = std::getenv("APFSTAR_TIME_SLACK")) return 0.05 * std::atof(f);
   const char* scale = std::getenv("APFSTAR_TEST_SCALE");
-  return 0.05 * (scale && std::atof(scale) < 1.0 ? 10.0 : 1.0);
+  return 0.05 * (scale && std::atof(scale) < 1.0 ? 20.0 : 1.0);
 }
 
 /// A correctness bound, not a speed test: with unlimited iterations, a hard world (the cage with

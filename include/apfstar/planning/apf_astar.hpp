@@ -25,6 +25,7 @@
 #include <random>
 #include <vector>
 
+#include "apfstar/planning/budget.hpp"
 #include "apfstar/planning/astar.hpp"
 #include "apfstar/planning/potential.hpp"
 #include "apfstar/planning/problem.hpp"
@@ -69,7 +70,8 @@ struct EscapeMemory {
 };
 
 /// The next untried candidate of memory.minima[minimum] by the tiers above (marking it tried),
-/// or -1. Checks the goal sights lazily.
-[[nodiscard]] int next_virtual_target(const Problem& problem, EscapeMemory& memory, int minimum);
+/// or -1. Checks the goal sights lazily; with a budget, skips the checks once its time is spent.
+[[nodiscard]] int next_virtual_target(const Problem& problem, EscapeMemory& memory, int minimum,
+                                      PlanBudget* budget = nullptr);
 
 }  // namespace apfstar

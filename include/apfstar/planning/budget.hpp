@@ -26,7 +26,7 @@ class PlanBudget {
   /// Counts one iteration. False (and nothing counted) when the iteration or time budget is
   /// spent; then iterations_spent() or time_spent() says which.
   bool spend() {
-    if (iterations_ >= max_iterations_) return false;
+    if (out_of_time_ || iterations_ >= max_iterations_) return false;
     if (iterations_ >= next_clock_) {
       const double now_s = elapsed_s();
       if (now_s > time_limit_s_) {
@@ -39,6 +39,13 @@ class PlanBudget {
     }
     ++iterations_;
     return true;
+  }
+
+  /// Reads the clock now, for work between iterations (choosing an escape target): true, and
+  /// time_spent() from then on, once the time budget is spent.
+  bool out_of_time() {
+    if (!out_of_time_ && elapsed_s() > time_limit_s_) out_of_time_ = true;
+    return out_of_time_;
   }
 
   [[nodiscard]] std::int64_t iterations() const { return iterations_; }
