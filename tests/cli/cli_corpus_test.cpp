@@ -1,6 +1,6 @@
 // apfstar over every file of the fuzz corpus (fuzz/corpus/*), fed as its fuzz target feeds it:
-// scenario files to `plan` and `check`, robot files to `fk --robot` and to `check` through a
-// scenario naming them, path files to `check --path`, command-line seeds to `plan --set`. Each
+// scenario files to `plan` and `check`, robot and URDF files to `fk --robot` and to `check`
+// through a scenario naming them, path files to `check --path`, command-line seeds to `plan --set`. Each
 // run must end by itself with 0, 1 or 2: never a signal, never past its time limit.
 #include <gtest/gtest.h>
 
@@ -63,6 +63,32 @@ TEST(FuzzCorpus, RobotFilesForwardKinematicsAndCollisionChecks) {
     // As the robot fuzz target: its collision model, built and evaluated with one obstacle.
     const std::string scenario = dir + "/with-robot.yaml";
     std::ofstream(scenario) << "robot: " << f << "\nstart: {joints: [0, 0, 0, 0, 0, 0]}\n"
+                            << "goal: {joints: [0.1, 0, 0, 0, 0, 0]}\n"
+                            << "obstacles:\n  - {center: [0.5, 0, 0.5], radius: 0.1}\n";
+    expect_clean_exit({"check", scenario, "--joints-deg", "0,0,0,0,0,0"}, f);
+  }
+  fs::remove_all(dir);
+}
+
+/// As the urdf fuzz target: a NUL byte splits the URDF from its collision YAML, written beside it
+/// as NAME.collision.yaml.
+TEST(FuzzCorpus, UrdfFilesForwardKinematicsAndCollisionChecks) {
+  const fs::path corpus_dir = fs::path(APFSTAR_SOURCE_DIR) / "fuzz" / "corpus" / "urdf";
+  if (!fs::exists(corpus_dir)) GTEST_SKIP() << "no URDF corpus";
+  const std::string dir = test::temp_dir("corpus_urdf");
+  const auto files = corpus("urdf");
+  ASSERT_FALSE(files.empty());
+  for (const std::string& f : files) {
+    const std::string text = test::slurp(f);
+    const std::size_t split = text.find('\0');
+    fs::remove(dir + "/robot.collision.yaml");
+    std::ofstream(dir + "/robot.urdf", std::ios::binary) << text.substr(0, split);
+    if (split != std::string::npos) {
+      std::ofstream(dir + "/robot.collision.yaml", std::ios::binary) << text.substr(split + 1);
+    }
+    expect_clean_exit({"fk", "--robot", dir + "/robot.urdf", "--joints-deg", "0,0,0,0,0,0"}, f);
+    const std::string scenario = dir + "/with-robot.yaml";
+    std::ofstream(scenario) << "robot: " << dir << "/robot.urdf\nstart: {joints: [0, 0, 0, 0, 0, 0]}\n"
                             << "goal: {joints: [0.1, 0, 0, 0, 0, 0]}\n"
                             << "obstacles:\n  - {center: [0.5, 0, 0.5], radius: 0.1}\n";
     expect_clean_exit({"check", scenario, "--joints-deg", "0,0,0,0,0,0"}, f);
