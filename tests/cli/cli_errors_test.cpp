@@ -33,6 +33,9 @@ struct Case {
   bool one_line = true;
 };
 
+/// Test names and failure messages show the id, not the bytes.
+void PrintTo(const Case& c, std::ostream* os) { *os << c.id; }
+
 std::function<std::string()> text(std::string t) {
   return [t = std::move(t)] { return t; };
 }
