@@ -1,5 +1,6 @@
 #include "apfstar/io/report_file.hpp"
 
+#include <algorithm>
 #include <charconv>
 #include <cmath>
 #include <span>
@@ -55,6 +56,11 @@ std::vector<Joints> read_csv(const std::string& text, const std::string& file) {
     if (path.size() >= kMaxPathRows) {
       throw InputError(file + ": more than " + std::to_string(kMaxPathRows) + " rows");
     }
+    const auto commas = std::count(line.begin(), line.end(), ',');
+    if (commas > kDof - 1) {
+      throw InputError(file + ": line " + std::to_string(line_no) + ": expected 6 values, got " +
+                       std::to_string(commas + 1));
+    }
     Joints q;
     std::size_t pos = 0;
     for (int i = 0; i < kDof; ++i) {
@@ -72,9 +78,6 @@ std::vector<Joints> read_csv(const std::string& text, const std::string& file) {
       }
       q[i] = v;
       pos = end + 1;
-    }
-    if (pos < line.size() + 1 && line.find(',', pos) != std::string::npos) {
-      throw InputError(file + ": line " + std::to_string(line_no) + ": more than 6 values");
     }
     path.push_back(q);
   }

@@ -165,7 +165,7 @@ std::vector<Case> cases() {
        "check {d}/s.yaml --path {d}/p.csv", 2, {"^apfstar: error: .*p.csv: line 2: expected 6 values, got 3"}},
       {"E-PATH-03", {{"s.yaml", text(kOk)}, {"p.csv", text("q1,q2,q3,q4,q5,q6\n0,0,0,0,0,0,0\n")}},
        "check {d}/s.yaml --path {d}/p.csv", 2,
-       {"^apfstar: error: .*p.csv: line 2, column q6: '0,0' is not a finite number"}},
+       {"^apfstar: error: .*p.csv: line 2: expected 6 values, got 7"}},
       {"E-PATH-04", {{"s.yaml", text(kOk)}, {"p.csv", text("q1,q2,q3,q4,q5,q6\n0,0,nan,0,0,0\n")}},
        "check {d}/s.yaml --path {d}/p.csv", 2,
        {"^apfstar: error: .*p.csv: line 2, column q3: 'nan' is not a finite number"}},
