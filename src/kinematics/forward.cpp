@@ -31,6 +31,15 @@ ForwardKinematics::ForwardKinematics(const Robot& robot) {
     const double c = std::cos(j.alpha_rad), s = std::sin(j.alpha_rad);
     cos_alpha[i] = std::fabs(c) < 1e-15 ? 0.0 : c;
     sin_alpha[i] = std::fabs(s) < 1e-15 ? 0.0 : s;
+    if (cos_alpha[i] == 1.0 && sin_alpha[i] == 0.0) {
+      twist_[i] = Twist::kZero;
+    } else if (cos_alpha[i] == 0.0 && sin_alpha[i] == 1.0) {
+      twist_[i] = Twist::kPlus90;
+    } else if (cos_alpha[i] == 0.0 && sin_alpha[i] == -1.0) {
+      twist_[i] = Twist::kMinus90;
+    } else {
+      twist_[i] = Twist::kGeneral;
+    }
   }
 }
 
@@ -52,8 +61,24 @@ void ForwardKinematics::frames(const Joints& q, FrameSet& out) const {
     const Vec3 yr = ct[i] * y - st[i] * x;   // y after Rotz(theta)
     Frame& f = out[i + 1];
     f.rotation.col(0) = xr;
-    f.rotation.col(1) = cos_alpha[i] * yr + sin_alpha[i] * z;
-    f.rotation.col(2) = cos_alpha[i] * z - sin_alpha[i] * yr;
+    switch (twist_[i]) {
+      case Twist::kZero:
+        f.rotation.col(1) = yr;
+        f.rotation.col(2) = z;
+        break;
+      case Twist::kPlus90:
+        f.rotation.col(1) = z;
+        f.rotation.col(2) = -yr;
+        break;
+      case Twist::kMinus90:
+        f.rotation.col(1) = -z;
+        f.rotation.col(2) = yr;
+        break;
+      case Twist::kGeneral:
+        f.rotation.col(1) = cos_alpha[i] * yr + sin_alpha[i] * z;
+        f.rotation.col(2) = cos_alpha[i] * z - sin_alpha[i] * yr;
+        break;
+    }
     f.origin_m = out[i].origin_m + d_m[i] * z + a_m[i] * xr;
   }
 }
@@ -137,6 +162,7 @@ void ForwardKinematics::dh_flange_block(const Joints* qs, Vec3* out) const {
   }
   for (int i = 0; i < kDof; ++i) {
     const double d = d_m[i], a = a_m[i], ca = cos_alpha[i], sa = sin_alpha[i];
+    // The general twist here: a branch on the twist inside the lanes' loop stops the vectorizing.
     for (int c = 0; c < 3; ++c) {
       for (std::size_t w = 0; w < w_n; ++w) {
         const double xr = ct[i][w] * x[c][w] + st[i][w] * y[c][w];

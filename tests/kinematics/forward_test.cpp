@@ -65,36 +65,50 @@ TEST(ForwardKinematics, HandComputedConfigurations) {
   EXPECT_NEAR((fk.frames(q)[4].origin_m - Vec3(-0.07, 0, 0.862)).norm(), 0, 1e-15);
 }
 
+/// The IRB120 twists by 0 and +-90 deg only (the kernel's shortcuts); this robot has every kind,
+/// the general one (30 and -45 deg) included, and offsets.
+Robot every_twist_robot() {
+  Robot r = irb120();
+  const double alpha_deg[kDof] = {30, -90, 0, 90, -45, 0};
+  for (int i = 0; i < kDof; ++i) {
+    r.joints[i].alpha_rad = deg_to_rad(alpha_deg[i]);
+    r.joints[i].offset_rad = 0.1 * i;
+  }
+  return r;
+}
+
 TEST(ForwardKinematics, AgreesWithLiteralEigenProductsOnRandomConfigurations) {
-  const Robot robot = irb120();
-  const ForwardKinematics fk(robot);
-  std::mt19937_64 rng(20261212);
-  const int n = test::scaled(10000);
-  for (int k = 0; k < n; ++k) {
-    const Joints q = test::random_joints(robot, rng);
-    const FrameSet f = fk.frames(q);
-    for (int i = 1; i <= kDof; ++i) {
-      const Eigen::Matrix4d t = naive_flange(robot, q, i);
-      ASSERT_LT((f[i].origin_m - t.block<3, 1>(0, 3)).norm(), 1e-14) << "frame " << i << " q " << q.transpose();
-      ASSERT_LT((f[i].rotation - t.block<3, 3>(0, 0)).norm(), 1e-14) << "frame " << i;
+  for (const Robot& robot : {irb120(), every_twist_robot()}) {
+    const ForwardKinematics fk(robot);
+    std::mt19937_64 rng(20261212);
+    const int n = test::scaled(10000);
+    for (int k = 0; k < n; ++k) {
+      const Joints q = test::random_joints(robot, rng);
+      const FrameSet f = fk.frames(q);
+      for (int i = 1; i <= kDof; ++i) {
+        const Eigen::Matrix4d t = naive_flange(robot, q, i);
+        ASSERT_LT((f[i].origin_m - t.block<3, 1>(0, 3)).norm(), 1e-14) << "frame " << i << " q " << q.transpose();
+        ASSERT_LT((f[i].rotation - t.block<3, 3>(0, 0)).norm(), 1e-14) << "frame " << i;
+      }
     }
   }
 }
 
 TEST(ForwardKinematics, BatchEqualsOneByOne) {
-  const Robot robot = irb120();
-  const ForwardKinematics fk(robot);
-  std::mt19937_64 rng(7);
-  std::vector<Joints> qs(257);
-  for (auto& q : qs) q = test::random_joints(robot, rng);
-  // Bit for bit, for every length (whole vectorized blocks and each remainder), angles beyond
-  // +-360 deg included (the wrist's range) and one out of the fast sine's range.
-  qs[5][5] = 7.0;
-  qs[9][0] = 2e5;
-  for (std::size_t n = 0; n <= qs.size(); n += (n < 12 ? 1 : 61)) {
-    std::vector<Vec3> out(n);
-    fk.flange_positions(std::span(qs).first(n), out);
-    for (std::size_t k = 0; k < n; ++k) ASSERT_EQ(out[k], fk.flange_position(qs[k])) << n << " " << k;
+  for (const Robot& robot : {irb120(), every_twist_robot()}) {
+    const ForwardKinematics fk(robot);
+    std::mt19937_64 rng(7);
+    std::vector<Joints> qs(257);
+    for (auto& q : qs) q = test::random_joints(robot, rng);
+    // Bit for bit, for every length (whole vectorized blocks and each remainder), angles beyond
+    // +-360 deg included (the wrist's range) and one out of the fast sine's range.
+    qs[5][5] = 7.0;
+    qs[9][0] = 2e5;
+    for (std::size_t n = 0; n <= qs.size(); n += (n < 12 ? 1 : 61)) {
+      std::vector<Vec3> out(n);
+      fk.flange_positions(std::span(qs).first(n), out);
+      for (std::size_t k = 0; k < n; ++k) ASSERT_EQ(out[k], fk.flange_position(qs[k])) << n << " " << k;
+    }
   }
 }
 

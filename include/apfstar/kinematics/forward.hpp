@@ -30,7 +30,7 @@ struct ForwardKinematics {
   [[nodiscard]] Frame flange(const Joints& q) const;
   [[nodiscard]] Vec3 flange_position(const Joints& q) const;
   /// Batch form: the flange position of each configuration; out.size() == qs.size(). DH robots
-  /// run kBatchWidth configurations at a time, vectorized (about twice as fast per configuration).
+  /// run kBatchWidth configurations at a time, vectorized (about 1.5 times as fast per configuration).
   void flange_positions(std::span<const Joints> qs, std::span<Vec3> out) const;
   /// Joint j's axis (0-based) given this configuration's frames: for DH, z of frame j through
   /// its origin; for a chain, the joint's axis through the origin of its child frame j+1.
@@ -44,6 +44,11 @@ struct ForwardKinematics {
   void chain_frames(const Joints& q, FrameSet& out) const;
   static constexpr std::size_t kBatchWidth = 4;
   void dh_flange_block(const Joints* qs, Vec3* out) const;
+
+  /// Industrial DH tables twist by 0 or +-90 deg: then Rotx(alpha) only moves columns, and the
+  /// chain's serial dependency loses a multiply-add per joint (the same values: 0 * v + 1 * w = w).
+  enum class Twist : unsigned char { kGeneral, kZero, kPlus90, kMinus90 };
+  std::array<Twist, kDof> twist_{};
 
   bool chain_ = false;
   std::array<Frame, kDof> origin_{};
