@@ -135,7 +135,7 @@ void add_workspace(CLI::App& app, Action& action) {
   CLI::App* sub = app.add_subcommand(
       "workspace", "Monte Carlo workspace: x/y/z ranges beside the paper's Table 2; writes "
                    "DIR/workspace.csv (points) and DIR/workspace.svg (three projections)");
-  sub->add_option("--robot", o->robot, "Built-in robot name or robot file (YAML)")->capture_default_str();
+  sub->add_option("--robot", o->robot, "Built-in robot name or robot file (YAML, or URDF: *.urdf)")->capture_default_str();
   sub->add_option("--samples", o->samples, "Number of random configurations")->capture_default_str();
   sub->add_option("--seed", o->seed, "Seed of the random generator")->capture_default_str();
   sub->add_option("--out", o->out, "Output folder")->capture_default_str();

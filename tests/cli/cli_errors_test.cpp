@@ -46,6 +46,16 @@ const std::string kOk = kStart + kGoal + "obstacles:\n  - {center: [0.5, 0.3, 0.
 /// A scenario file with `extra` appended (keys after start and goal).
 std::function<std::string()> scenario(const std::string& extra) { return text(kStart + kGoal + extra); }
 
+/// robots/irb120.urdf with the first `from` replaced by `to` (unchanged, the case fails).
+std::function<std::string()> shipped_urdf_with(std::string from, std::string to) {
+  return [from = std::move(from), to = std::move(to)] {
+    std::string s = test::slurp(test::source_path("robots/irb120.urdf"));
+    const auto at = s.find(from);
+    if (at != std::string::npos) s.replace(at, from.size(), to);
+    return s;
+  };
+}
+
 std::string csv_rows(std::size_t rows, const std::string& row) {
   std::string s = "q1,q2,q3,q4,q5,q6\n";
   s.reserve(s.size() + rows * row.size());
@@ -200,6 +210,21 @@ std::vector<Case> cases() {
        {"^apfstar: error: .*r.yaml: joints\\[0\\].limits_deg \\(line [0-9]+\\): the lower limit must be below the upper"}},
       {"E-ROB-04", {{"r.yaml", text("name: r\nbogus: 1\n")}}, "fk --robot {d}/r.yaml --joints-deg 0,0,0,0,0,0", 2,
        {"^apfstar: error: .*r.yaml: bogus \\(line 2\\): unknown key 'bogus'"}},
+      {"E-ROB-05", {{"r.urdf", text("this is not XML\n")}}, "fk --robot {d}/r.urdf --joints-deg 0,0,0,0,0,0", 2,
+       {"^apfstar: error: .*r.urdf: not a valid URDF: "}},
+      {"E-ROB-06", {{"r.urdf", shipped_urdf_with(R"(<joint name="joint_3" type="revolute">)",
+                                                 R"(<joint name="joint_3" type="prismatic">)")}},
+       "fk --robot {d}/r.urdf --joints-deg 0,0,0,0,0,0", 2,
+       {"^apfstar: error: .*r.urdf: joint 'joint_3': the joint is prismatic; apfstar reads six revolute joints"}},
+      {"E-ROB-07", {{"r.urdf", shipped_urdf_with(R"(<joint name="joint_6" type="revolute">)",
+                                                 R"(<joint name="joint_6" type="fixed">)")}},
+       "fk --robot {d}/r.urdf --joints-deg 0,0,0,0,0,0", 2,
+       {"^apfstar: error: .*r.urdf: <robot>: the chain from link 'base_link' to link 'tool0' has 5 revolute joints; "
+        "apfstar needs six"}},
+      {"E-ROB-08", {{"r.urdf", shipped_urdf_with(R"(lower="-1.9198621771937625" upper="1.9198621771937625")",
+                                                 R"(lower="1.9198621771937625" upper="-1.9198621771937625")")}},
+       "fk --robot {d}/r.urdf --joints-deg 0,0,0,0,0,0", 2,
+       {"^apfstar: error: .*r.urdf: joint 'joint_2' <limit>: lower must be below upper"}},
       // ---- export
       {"E-EXP-01", {{"r.json", text("{\"path\": [[0,0,0,0,0,0]], \"success\": true, \"scenario\": \"x\"}")}},
        "export {d}/r.json --format rapid --out {out}/p.mod", 2, {"^apfstar: error: .*r.json: no 'trajectory' object"}},
