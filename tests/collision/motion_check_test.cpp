@@ -6,61 +6,24 @@
 
 #include <random>
 
+#include "collision/segment_cases.hpp"
 #include "test_support.hpp"
 
 namespace apfstar {
 namespace {
 
-// Dense independent check: every 0.01 deg of the largest joint motion.
-bool dense_free(const CollisionModel& model, const Joints& a, const Joints& b, double step_rad) {
-  const int n = std::max(1, static_cast<int>(std::ceil((b - a).cwiseAbs().maxCoeff() / step_rad)));
-  for (int i = 0; i <= n; ++i) {
-    if (!(model.clearance_m(a + (double(i) / n) * (b - a)) > 0.0)) return false;
-  }
-  return true;
-}
-
 TEST(MotionCheck, NeverCallsFreeWhatDenseSamplingFindsColliding) {
-  const Robot robot = irb120();
-  std::mt19937_64 rng(42);
-  std::uniform_real_distribution<double> delta(-deg_to_rad(20), deg_to_rad(20)), u(0, 1),
-      rad(0.003, 0.08), offset(-0.15, 0.15);
-  int free_count = 0, colliding = 0, dense_colliding = 0;
   const int n = test::scaled(10000);
-  for (int k = 0; k < n; ++k) {
-    const Joints a = test::random_joints(robot, rng);
-    Joints b = a;
-    for (int j = 0; j < kDof; ++j) b[j] = std::clamp(a[j] + delta(rng), robot.joints[j].min_rad, robot.joints[j].max_rad);
-    // Obstacles near a point the arm sweeps through, some thin, so that both outcomes occur.
-    const CollisionModel probe(robot, {});
-    LinkGeometry g;
-    probe.geometry(a + u(rng) * (b - a), g);
-    std::vector<Sphere> obstacles;
-    const int m = 1 + k % 3;
-    for (int i = 0; i < m; ++i) {
-      const Capsule& c = g.capsules[k % 3];
-      const Vec3 p = c.a_m + u(rng) * (c.b_m - c.a_m) + Vec3(offset(rng), offset(rng), offset(rng));
-      obstacles.push_back({p, rad(rng)});
-    }
-    const CollisionModel model(robot, obstacles);
-    const SegmentCheck check = check_segment(model, a, b);
-    const bool dense = dense_free(model, a, b, deg_to_rad(0.01));
-    if (check.collision_free) {
-      ++free_count;
-      ASSERT_TRUE(dense) << "certified free but dense sampling collides, case " << k;
-      ASSERT_GT(check.min_clearance_m, 0.0);
-    } else {
-      ++colliding;
-    }
-    if (!dense) ++dense_colliding;
-  }
+  test::SegmentCounts c;
+  test::certify_random_segments(irb120(), 42, n, c);
+  ASSERT_EQ(c.cases, n);
   // Both outcomes must be well represented, or the test proves little.
-  EXPECT_GT(free_count, n / 5);
-  EXPECT_GT(dense_colliding, n / 5);
+  EXPECT_GT(c.certified_free, n / 5);
+  EXPECT_GT(c.dense_colliding, n / 5);
   // Conservative, but not absurdly so: most segments the check rejects really collide.
-  EXPECT_LT(colliding - dense_colliding, n / 20) << "rejected but dense-free: " << colliding - dense_colliding;
-  std::printf("segments: %d certified free, %d rejected, %d colliding by dense sampling\n", free_count,
-              colliding, dense_colliding);
+  EXPECT_LT(c.rejected - c.dense_colliding, n / 20) << "rejected but dense-free: " << c.rejected - c.dense_colliding;
+  std::printf("segments: %d certified free, %d rejected, %d colliding by dense sampling\n", c.certified_free,
+              c.rejected, c.dense_colliding);
 }
 
 TEST(MotionCheck, ThinObstacleBetweenFarApartCheckpointsIsCaught) {
@@ -75,7 +38,7 @@ TEST(MotionCheck, ThinObstacleBetweenFarApartCheckpointsIsCaught) {
   const Sphere thin{Vec3(radius * std::cos(angle), radius * std::sin(angle), 0.63), 0.004};
   const CollisionModel model(robot, {thin});
   EXPECT_FALSE(check_segment(model, a, b).collision_free);
-  EXPECT_FALSE(dense_free(model, a, b, deg_to_rad(0.01)));
+  EXPECT_FALSE(test::dense_free(model, a, b, deg_to_rad(0.01)));
   bool coarse_free = true;
   for (int i = 0; i <= 9; ++i) coarse_free = coarse_free && model.clearance_m(a + (i / 9.0) * (b - a)) > 0;
   EXPECT_TRUE(coarse_free) << "the obstacle should slip between 10-degree samples";

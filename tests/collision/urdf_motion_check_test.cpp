@@ -6,6 +6,7 @@
 #include <random>
 
 #include "apfstar/collision/motion_check.hpp"
+#include "collision/segment_cases.hpp"
 #include "apfstar/io/urdf_file.hpp"
 #include "robot/urdf_fixtures.hpp"
 #include "test_support.hpp"
@@ -53,50 +54,16 @@ TEST(UrdfMotionCheck, PerJointBoundsHoldEverywhere) {
   expect_bounds_hold(general_robot(), 2);
 }
 
-bool dense_free(const CollisionModel& model, const Joints& a, const Joints& b, double step_rad) {
-  const int n = std::max(1, static_cast<int>(std::ceil((b - a).cwiseAbs().maxCoeff() / step_rad)));
-  for (int i = 0; i <= n; ++i) {
-    if (!(model.clearance_m(a + (double(i) / n) * (b - a)) > 0.0)) return false;
-  }
-  return true;
-}
-
 void expect_never_free_when_dense_collides(const Robot& robot, std::uint64_t seed) {
-  std::mt19937_64 rng(seed);
-  std::uniform_real_distribution<double> delta(-deg_to_rad(20), deg_to_rad(20)), u(0, 1),
-      rad(0.003, 0.08), offset(-0.15, 0.15);
-  const int ncaps = static_cast<int>(robot.capsules.size());
-  int free_count = 0, dense_colliding = 0;
   const int n = test::scaled(3000);
-  for (int k = 0; k < n; ++k) {
-    const Joints a = test::random_joints(robot, rng);
-    Joints b = a;
-    for (int j = 0; j < kDof; ++j) {
-      b[j] = std::clamp(a[j] + delta(rng), robot.joints[j].min_rad, robot.joints[j].max_rad);
-    }
-    const CollisionModel probe(robot, {});
-    LinkGeometry g;
-    probe.geometry(a + u(rng) * (b - a), g);
-    std::vector<Sphere> obstacles;
-    for (int i = 0; i < 1 + k % 3; ++i) {
-      const Capsule& c = g.capsules[k % ncaps];
-      const Vec3 p = c.a_m + u(rng) * (c.b_m - c.a_m) + Vec3(offset(rng), offset(rng), offset(rng));
-      obstacles.push_back({p, rad(rng)});
-    }
-    const CollisionModel model(robot, obstacles);
-    const SegmentCheck check = check_segment(model, a, b);
-    const bool dense = dense_free(model, a, b, deg_to_rad(0.01));
-    if (check.collision_free) {
-      ++free_count;
-      ASSERT_TRUE(dense) << "certified free but dense sampling collides, case " << k;
-    }
-    if (!dense) ++dense_colliding;
-  }
+  test::SegmentCounts c;
+  test::certify_random_segments(robot, seed, n, c);
+  ASSERT_EQ(c.cases, n);
   // Both outcomes well represented, or the test proves little.
-  EXPECT_GT(free_count, n / 10);
-  EXPECT_GT(dense_colliding, n / 10);
+  EXPECT_GT(c.certified_free, n / 10);
+  EXPECT_GT(c.dense_colliding, n / 10);
   std::printf("%s: %d of %d segments certified free, %d colliding by dense sampling\n",
-              robot.name.c_str(), free_count, n, dense_colliding);
+              robot.name.c_str(), c.certified_free, n, c.dense_colliding);
 }
 
 TEST(UrdfMotionCheck, Irb120UrdfNeverCallsFreeWhatDenseSamplingFindsColliding) {
