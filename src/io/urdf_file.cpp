@@ -226,11 +226,21 @@ void default_self_pairs(Robot& r) {
 }
 
 /// TinyXML (under urdfdom) reads past the end of a multi-byte UTF-8 sequence cut short by the end
-/// of the text or by a NUL, so the text must be NUL-free UTF-8 before any XML parsing.
+/// of the text or by a NUL, so the text must be NUL-free UTF-8 before any XML parsing. And urdfdom
+/// hands the text it cannot read to console_bridge as a printf format: a '%' in an attribute
+/// ("%n") writes through a wild pointer (found by urdf_fuzz). No URDF element needs a '%', so one
+/// outside a comment is refused.
 void require_utf8(const std::string& xml, const Reporter& report) {
   const auto byte = [&](std::size_t i) { return static_cast<unsigned char>(xml[i]); };
+  bool in_comment = false;
   for (std::size_t i = 0; i < xml.size();) {
     const unsigned char b = byte(i);
+    if (!in_comment && xml.compare(i, 4, "<!--") == 0) in_comment = true;
+    if (in_comment && xml.compare(i, 3, "-->") == 0) in_comment = false;
+    if (b == '%' && !in_comment) {
+      report.fail("byte " + std::to_string(i + 1),
+                  "a '%' outside a comment (urdfdom would pass it to printf-style logging)");
+    }
     const std::size_t n = b < 0x80                 ? 1
                           : b >= 0xC2 && b <= 0xDF ? 2
                           : b >= 0xE0 && b <= 0xEF ? 3

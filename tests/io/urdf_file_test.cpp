@@ -129,6 +129,10 @@ INSTANTIATE_TEST_SUITE_P(
         Malformed{"CutUtf8", "<robot name=\"a\"><link name=\"\xf0\x9f", {"byte 29", "UTF-8"}},
         Malformed{"Latin1", "<robot name=\"caf\xe9\"/>", {"byte 17", "UTF-8"}},
         Malformed{"Nul", std::string("<robot name=\"a\"/>") + std::string(1, '\0'), {"byte 18", "NUL"}},
+        // urdfdom logs what it cannot read through a printf format: "%n" crashed it (urdf_fuzz).
+        Malformed{"PercentFormatInAnAttribute",
+                  irb120_urdf_with(R"(<origin xyz="0.27 0 0")", R"(<origin xyz="0i%n%s 0 0")"),
+                  {"byte ", "a '%' outside a comment"}},
         Malformed{"NoRobotElement", "<?xml version=\"1.0\"?><arm/>", {"not a valid URDF"}},
         Malformed{"UnknownParent",
                   irb120_urdf_with(R"(<parent link="link_2"/>)", R"(<parent link="link_9"/>)"),
@@ -250,6 +254,12 @@ TEST(UrdfFile, YamlCapsulesReplaceTheUrdfsCollisionElements) {
   ASSERT_EQ(r.capsules.size(), 1u);
   EXPECT_EQ(r.capsules[0].name, "arm");
   EXPECT_EQ(r.base_column.radius_m, 0.09);  // still the URDF's base cylinder
+}
+
+TEST(UrdfFile, APercentInACommentIsAccepted) {
+  const std::string text = test::irb120_urdf_with("<robot ", "<!-- 100 % IRB120 -->\n<robot ");
+  const Robot r = parse_urdf_text(text, "comment.urdf");
+  EXPECT_EQ(r.capsules.size(), load_urdf_file(test::irb120_urdf_path()).capsules.size());
 }
 
 TEST(UrdfFile, AMissingFileIsAnInputError) {
