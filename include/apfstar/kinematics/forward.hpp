@@ -30,7 +30,7 @@ struct ForwardKinematics {
   [[nodiscard]] Frame flange(const Joints& q) const;
   [[nodiscard]] Vec3 flange_position(const Joints& q) const;
   /// Batch form: the flange position of each configuration; out.size() == qs.size(). DH robots
-  /// run kBatchWidth configurations at a time, vectorized (about 1.5 times as fast per configuration).
+  /// run kBatchWidth configurations at a time, vectorized (kinematics_bench prints the ratio).
   void flange_positions(std::span<const Joints> qs, std::span<Vec3> out) const;
   /// Joint j's axis (0-based) given this configuration's frames: for DH, z of frame j through
   /// its origin; for a chain, the joint's axis through the origin of its child frame j+1.
