@@ -17,6 +17,7 @@
 #include <vector>
 
 #include "apfstar/io/scenario_file.hpp"
+#include "bench_support.hpp"
 #include "apfstar/kinematics/workspace.hpp"
 #include "apfstar/planning/apf.hpp"
 #include "apfstar/planning/astar.hpp"
@@ -27,17 +28,11 @@ namespace {
 
 using namespace apfstar;
 
-const Problem& experiment2() {
-  static const Problem p =
-      resolve_problem(load_scenario(std::string(APFSTAR_SOURCE_DIR) + "/scenarios/paper-experiment-2.yaml"));
-  return p;
-}
-
 /// Seeded collision-free configurations of Experiment II with their repulsion active (some link
 /// within d_o of an obstacle), where the planners spend their steps.
 const std::vector<Joints>& near_configurations() {
   static const std::vector<Joints> qs = [] {
-    const CollisionModel& model = *experiment2().model;
+    const CollisionModel& model = *bench::paper_experiment2().model;
     const Robot& robot = model.robot();
     std::mt19937_64 rng(20240612);
     std::vector<Joints> out;
@@ -56,7 +51,7 @@ const std::vector<Joints>& near_configurations() {
 }
 
 void BM_Plan(benchmark::State& state, const char* planner) {
-  Problem p = experiment2();
+  Problem p = bench::paper_experiment2();
   p.settings.name = planner;
   p.settings.max_iterations = state.range(0);
   PlanResult r;
@@ -80,7 +75,7 @@ APFSTAR_PLAN_BENCH(apf, "apf")->Arg(500);
 APFSTAR_PLAN_BENCH(astar, "astar")->Arg(500)->Arg(200000);
 
 void BM_PotentialGradient(benchmark::State& state) {
-  const Problem& p = experiment2();
+  const Problem& p = bench::paper_experiment2();
   const JointPotential u(*p.model, p.goal, p.goal_position_m, potential_params(p.settings));
   const auto& qs = near_configurations();
   std::size_t i = 0;
@@ -93,7 +88,7 @@ void BM_PotentialGradient(benchmark::State& state) {
 BENCHMARK(BM_PotentialGradient)->Repetitions(5)->ReportAggregatesOnly(true);
 
 void BM_ModifiedApfStep(benchmark::State& state) {
-  const Problem& p = experiment2();
+  const Problem& p = bench::paper_experiment2();
   const CollisionModel& model = *p.model;
   const JointPotential u(model, p.goal, p.goal_position_m, potential_params(p.settings));
   const double step = deg_to_rad(p.settings.step_deg);
@@ -110,7 +105,7 @@ void BM_ModifiedApfStep(benchmark::State& state) {
 BENCHMARK(BM_ModifiedApfStep)->Repetitions(5)->ReportAggregatesOnly(true);
 
 void BM_ClassicalApfStep(benchmark::State& state) {
-  const Problem& p = experiment2();
+  const Problem& p = bench::paper_experiment2();
   const CollisionModel& model = *p.model;
   const CartesianPotential field(model.obstacles(), p.goal_position_m, potential_params(p.settings));
   const double step = deg_to_rad(p.settings.step_deg);
@@ -125,7 +120,7 @@ void BM_ClassicalApfStep(benchmark::State& state) {
 BENCHMARK(BM_ClassicalApfStep)->Repetitions(5)->ReportAggregatesOnly(true);
 
 void BM_AStarExpansion(benchmark::State& state) {
-  const Problem& p = experiment2();
+  const Problem& p = bench::paper_experiment2();
   JointAStar astar(*p.model);
   AStarSettings s = astar_settings(p.settings);
   s.max_expansions = 1;

@@ -17,6 +17,7 @@
 
 #include "apfstar/collision/motion_check.hpp"
 #include "apfstar/io/scenario_file.hpp"
+#include "bench_support.hpp"
 #include "apfstar/kinematics/inverse.hpp"
 #include "apfstar/planning/apf.hpp"
 #include "apfstar/planning/astar.hpp"
@@ -28,16 +29,10 @@ using namespace apfstar;
 
 constexpr std::size_t kInputs = 1024;
 
-const Problem& experiment2() {
-  static const Problem p =
-      resolve_problem(load_scenario(std::string(APFSTAR_SOURCE_DIR) + "/scenarios/paper-experiment-2.yaml"));
-  return p;
-}
-
 /// Seeded collision-free configurations of Experiment II within the limits.
 const std::vector<Joints>& free_configurations() {
   static const std::vector<Joints> qs = [] {
-    const CollisionModel& model = *experiment2().model;
+    const CollisionModel& model = *bench::paper_experiment2().model;
     const Robot& robot = model.robot();
     std::mt19937_64 rng(20240612);
     std::vector<Joints> out;
@@ -56,7 +51,7 @@ const std::vector<Joints>& free_configurations() {
 /// Pairs (a, b) of free configurations with b a step of `step_rad` from a in a random direction,
 /// the segment itself certified free.
 std::vector<std::pair<Joints, Joints>> free_segments(double step_rad) {
-  const CollisionModel& model = *experiment2().model;
+  const CollisionModel& model = *bench::paper_experiment2().model;
   std::mt19937_64 rng(7);
   std::normal_distribution<double> n(0.0, 1.0);
   std::vector<std::pair<Joints, Joints>> out;
@@ -70,7 +65,7 @@ std::vector<std::pair<Joints, Joints>> free_segments(double step_rad) {
 }
 
 void BM_ForwardKinematicsFlange(benchmark::State& state) {
-  const ForwardKinematics& fk = experiment2().model->kinematics();
+  const ForwardKinematics& fk = bench::paper_experiment2().model->kinematics();
   const auto& qs = free_configurations();
   std::size_t i = 0;
   for (auto _ : state) {
@@ -80,7 +75,7 @@ void BM_ForwardKinematicsFlange(benchmark::State& state) {
 BENCHMARK(BM_ForwardKinematicsFlange);
 
 void BM_ForwardKinematicsAllFrames(benchmark::State& state) {
-  const ForwardKinematics& fk = experiment2().model->kinematics();
+  const ForwardKinematics& fk = bench::paper_experiment2().model->kinematics();
   const auto& qs = free_configurations();
   FrameSet frames;
   std::size_t i = 0;
@@ -92,9 +87,9 @@ void BM_ForwardKinematicsAllFrames(benchmark::State& state) {
 BENCHMARK(BM_ForwardKinematicsAllFrames);
 
 void BM_InverseKinematicsClosedFormPose(benchmark::State& state) {
-  const Robot& robot = experiment2().model->robot();
+  const Robot& robot = bench::paper_experiment2().model->robot();
   const std::optional<ClosedFormIk> ik = ClosedFormIk::create(robot);
-  const ForwardKinematics& fk = experiment2().model->kinematics();
+  const ForwardKinematics& fk = bench::paper_experiment2().model->kinematics();
   std::vector<Frame> poses;
   for (const Joints& q : free_configurations()) poses.push_back(fk.frames(q)[kDof]);
   IkSolutionSet out;
@@ -107,8 +102,8 @@ void BM_InverseKinematicsClosedFormPose(benchmark::State& state) {
 BENCHMARK(BM_InverseKinematicsClosedFormPose);
 
 void BM_InverseKinematicsPositionRule(benchmark::State& state) {
-  const Robot& robot = experiment2().model->robot();
-  const ForwardKinematics& fk = experiment2().model->kinematics();
+  const Robot& robot = bench::paper_experiment2().model->robot();
+  const ForwardKinematics& fk = bench::paper_experiment2().model->kinematics();
   std::vector<Vec3> targets;
   for (const Joints& q : free_configurations()) targets.push_back(fk.flange_position(q));
   std::size_t i = 0;
@@ -119,7 +114,7 @@ void BM_InverseKinematicsPositionRule(benchmark::State& state) {
 BENCHMARK(BM_InverseKinematicsPositionRule);
 
 void BM_ClearanceOneConfiguration(benchmark::State& state) {
-  const CollisionModel& model = *experiment2().model;
+  const CollisionModel& model = *bench::paper_experiment2().model;
   const auto& qs = free_configurations();
   std::size_t i = 0;
   for (auto _ : state) {
@@ -130,7 +125,7 @@ BENCHMARK(BM_ClearanceOneConfiguration);
 
 /// Arg: the segment's joint-space length in degrees (2 = one APF step of the paper).
 void BM_CertifiedSegment(benchmark::State& state) {
-  const CollisionModel& model = *experiment2().model;
+  const CollisionModel& model = *bench::paper_experiment2().model;
   const auto segments = free_segments(deg_to_rad(static_cast<double>(state.range(0))));
   std::size_t i = 0;
   std::int64_t evaluations = 0;
@@ -146,7 +141,7 @@ void BM_CertifiedSegment(benchmark::State& state) {
 BENCHMARK(BM_CertifiedSegment)->Arg(2)->Arg(30);
 
 void BM_ModifiedApfOneStep(benchmark::State& state) {
-  const Problem& p = experiment2();
+  const Problem& p = bench::paper_experiment2();
   const ModifiedApf apf(p);
   std::vector<Joints> path;
   path.reserve(4);
@@ -160,7 +155,7 @@ void BM_ModifiedApfOneStep(benchmark::State& state) {
 BENCHMARK(BM_ModifiedApfOneStep);
 
 void BM_AStarOneExpansion(benchmark::State& state) {
-  const Problem& p = experiment2();
+  const Problem& p = bench::paper_experiment2();
   JointAStar astar(*p.model);
   AStarSettings s = astar_settings(p.settings);
   s.max_expansions = 1;
@@ -174,7 +169,7 @@ void BM_AStarOneExpansion(benchmark::State& state) {
 BENCHMARK(BM_AStarOneExpansion);
 
 void BM_PlanExperiment2(benchmark::State& state, const char* planner) {
-  Problem p = experiment2();
+  Problem p = bench::paper_experiment2();
   p.settings.name = planner;
   bool reached = true;
   for (auto _ : state) {

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "apfstar/io/scenario_file.hpp"
+#include "bench_support.hpp"
 #include "apfstar/planning/path_metrics.hpp"
 #include "apfstar/planning/planner.hpp"
 #include "apfstar/trajectory/shortcut.hpp"
@@ -31,8 +32,7 @@ struct Experiment2 {
 const Experiment2& experiment2() {
   static const Experiment2 e = [] {
     Experiment2 x;
-    x.problem = resolve_problem(
-        load_scenario(std::string(APFSTAR_SOURCE_DIR) + "/scenarios/paper-experiment-2.yaml"));
+    x.problem = bench::paper_experiment2();
     x.raw = plan(x.problem).path;
     x.raw_metrics = measure_path(*x.problem.model, x.raw, x.problem.goal_position_m);
     PlannerSettings no_smoothing = x.problem.settings;

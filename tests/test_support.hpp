@@ -35,8 +35,10 @@ inline Joints random_joints(const Robot& robot, std::mt19937_64& rng) {
   return q;
 }
 
+/// Joined with std::filesystem: g++ 12 reports a false -Warray-bounds on std::string's operator+
+/// with the APFSTAR_SOURCE_DIR literal once the clone's path is longer than 15 characters.
 inline std::string source_path(const std::string& relative) {
-  return std::string(APFSTAR_SOURCE_DIR) + "/" + relative;
+  return (std::filesystem::path(APFSTAR_SOURCE_DIR) / relative).string();
 }
 
 inline std::string slurp(const std::string& path) {

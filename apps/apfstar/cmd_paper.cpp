@@ -1,6 +1,7 @@
 // apfstar paper: the paper's experiments (Tables 4 and 5), our numbers beside the paper's.
 #include <algorithm>
 #include <cstdio>
+#include <filesystem>
 #include <iostream>
 #include <memory>
 #include <nlohmann/json.hpp>
@@ -115,7 +116,7 @@ std::string outcome(const Run& r) {
 
 int run(const Options& o) {
   if (o.repeats < 1 || o.repeats > 10000) throw InputError("--repeats: must be between 1 and 10000");
-  const std::string dir = std::string(APFSTAR_SOURCE_DIR) + "/scenarios/";
+  const std::string dir = (std::filesystem::path(APFSTAR_SOURCE_DIR) / "scenarios").string() + "/";
   ensure_directory(o.out);
   auto progress = [&](const std::string& what) {
     if (!o.quiet) std::fprintf(stderr, "paper: %s\n", what.c_str());

@@ -86,7 +86,7 @@ TEST(CliBench, BadInputIsExit2) {
   EXPECT_NE(r.err.find("max_iterations"), std::string::npos) << r.err;
   r = run_apfstar("bench --repeats 0 --out " + out);
   EXPECT_EQ(r.status, 2);
-  r = run_apfstar("bench " + std::string(APFSTAR_SOURCE_DIR) + "/scenarios --count 3 --out " + out);
+  r = run_apfstar("bench " + source_path("scenarios") + " --count 3 --out " + out);
   EXPECT_EQ(r.status, 2);
   EXPECT_NE(r.err.find("do not go with SCENARIO_DIR"), std::string::npos) << r.err;
   EXPECT_FALSE(fs::exists(out));

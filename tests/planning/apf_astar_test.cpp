@@ -16,7 +16,9 @@
 namespace apfstar {
 namespace {
 
-std::string example(const std::string& name) { return std::string(APFSTAR_EXAMPLES_DIR) + "/" + name; }
+std::string example(const std::string& name) {
+  return (std::filesystem::path(APFSTAR_EXAMPLES_DIR) / name).string();
+}
 
 PlannerSettings named(const char* name) {
   PlannerSettings s;
