@@ -6,6 +6,95 @@
 
 namespace apfstar {
 
+namespace {
+
+using Twist = ForwardKinematics::Twist;
+constexpr std::size_t kLanes = ForwardKinematics::kBatchWidth;
+
+/// The rotation columns x, y, z and the origin o of kLanes frames; component c of lane w is
+/// [c][w] (structure of arrays, so that each statement is one loop over the lanes).
+struct LaneFrames {
+  double x[3][kLanes], y[3][kLanes], z[3][kLanes], o[3][kLanes];
+};
+
+/// One DH joint on every lane: frames() step by step, the twist chosen at compile time, so the
+/// lanes' loop has no branch and vectorizes. The same operations in the same order as frames().
+template <Twist T>
+inline void dh_step(const ForwardKinematics& fk, int i, const double* ct, const double* st, LaneFrames& f) {
+  const double d = fk.d_m[i], a = fk.a_m[i], ca = fk.cos_alpha[i], sa = fk.sin_alpha[i];
+  for (int c = 0; c < 3; ++c) {
+    for (std::size_t w = 0; w < kLanes; ++w) {
+      const double xr = ct[w] * f.x[c][w] + st[w] * f.y[c][w];
+      const double yr = ct[w] * f.y[c][w] - st[w] * f.x[c][w];
+      f.o[c][w] = (f.o[c][w] + d * f.z[c][w]) + a * xr;
+      if constexpr (T == Twist::kZero) {
+        f.y[c][w] = yr;
+      } else if constexpr (T == Twist::kPlus90) {
+        f.y[c][w] = f.z[c][w];
+        f.z[c][w] = -yr;
+      } else if constexpr (T == Twist::kMinus90) {
+        f.y[c][w] = -f.z[c][w];
+        f.z[c][w] = yr;
+      } else {
+        const double z_next = ca * f.z[c][w] - sa * yr;
+        f.y[c][w] = ca * yr + sa * f.z[c][w];
+        f.z[c][w] = z_next;
+      }
+      f.x[c][w] = xr;
+    }
+  }
+}
+
+/// kLanes configurations side by side, their sines and cosines through the vectorized sincos.
+template <Twist T1, Twist T2, Twist T3, Twist T4, Twist T5, Twist T6>
+void dh_flange_block(const ForwardKinematics& fk, const Joints* qs, Vec3* out) {
+  double theta[kDof][kLanes], st[kDof][kLanes], ct[kDof][kLanes];
+  for (int i = 0; i < kDof; ++i) {
+    for (std::size_t w = 0; w < kLanes; ++w) theta[i][w] = qs[w][i] + fk.offset_rad[i];
+  }
+  sincos_fast(&theta[0][0], &st[0][0], &ct[0][0], kDof * kLanes);
+  LaneFrames f;
+  for (int c = 0; c < 3; ++c) {
+    for (std::size_t w = 0; w < kLanes; ++w) {
+      f.x[c][w] = c == 0 ? 1.0 : 0.0;
+      f.y[c][w] = c == 1 ? 1.0 : 0.0;
+      f.z[c][w] = c == 2 ? 1.0 : 0.0;
+      f.o[c][w] = 0.0;
+    }
+  }
+  dh_step<T1>(fk, 0, ct[0], st[0], f);
+  dh_step<T2>(fk, 1, ct[1], st[1], f);
+  dh_step<T3>(fk, 2, ct[2], st[2], f);
+  dh_step<T4>(fk, 3, ct[3], st[3], f);
+  dh_step<T5>(fk, 4, ct[4], st[4], f);
+  dh_step<T6>(fk, 5, ct[5], st[5], f);
+  for (std::size_t w = 0; w < kLanes; ++w) out[w] = Vec3(f.o[0][w], f.o[1][w], f.o[2][w]);
+}
+
+/// The twist patterns compiled (4^6 would be too much code): those of common industrial arms in
+/// standard DH. Any other robot runs the general formula on every joint, which gives the same
+/// values as frames()' shortcuts (1 * v + 0 * w = v) a little slower.
+constexpr Twist kG = Twist::kGeneral, k0 = Twist::kZero, kP = Twist::kPlus90, kM = Twist::kMinus90;
+struct CompiledPattern {
+  std::array<Twist, kDof> twists;
+  ForwardKinematics::FlangeBlock block;
+};
+constexpr CompiledPattern kCompiledPatterns[] = {
+    {{kM, k0, kM, kP, kM, k0}, &dh_flange_block<kM, k0, kM, kP, kM, k0>},  // ABB IRB, KUKA
+    {{kP, k0, kP, kM, kP, k0}, &dh_flange_block<kP, k0, kP, kM, kP, k0>},  // the same, mirrored
+    {{kP, k0, kM, kP, kM, k0}, &dh_flange_block<kP, k0, kM, kP, kM, k0>},  // PUMA 560
+    {{kP, k0, k0, kP, kM, k0}, &dh_flange_block<kP, k0, k0, kP, kM, k0>},  // Universal Robots
+};
+
+ForwardKinematics::FlangeBlock choose_flange_block(const std::array<Twist, kDof>& twists) {
+  for (const CompiledPattern& p : kCompiledPatterns) {
+    if (p.twists == twists) return p.block;
+  }
+  return &dh_flange_block<kG, kG, kG, kG, kG, kG>;
+}
+
+}  // namespace
+
 ForwardKinematics::ForwardKinematics(const Robot& robot) {
   if (robot.chain) {
     chain_ = true;
@@ -41,6 +130,7 @@ ForwardKinematics::ForwardKinematics(const Robot& robot) {
       twist_[i] = Twist::kGeneral;
     }
   }
+  flange_block_ = choose_flange_block(twist_);
 }
 
 void ForwardKinematics::frames(const Joints& q, FrameSet& out) const {
@@ -130,52 +220,13 @@ Vec3 ForwardKinematics::flange_position(const Joints& q) const { return flange(q
 void ForwardKinematics::flange_positions(std::span<const Joints> qs, std::span<Vec3> out) const {
   std::size_t k = 0;
   if (!chain_) {
-    for (; k + kBatchWidth <= qs.size(); k += kBatchWidth) dh_flange_block(&qs[k], &out[k]);
+    for (; k + kBatchWidth <= qs.size(); k += kBatchWidth) flange_block_(*this, &qs[k], &out[k]);
   }
   FrameSet f;
   for (; k < qs.size(); ++k) {
     frames(qs[k], f);
     out[k] = f[kDof].origin_m;
   }
-}
-
-// kBatchWidth configurations side by side (structure of arrays): every statement of frames()
-// becomes a loop over the lanes, which the compiler turns into vector instructions, and the
-// sines and cosines of all lanes go through the vectorized sincos. Same operations in the same
-// order as frames(), so the results are identical to it, bit for bit (tested).
-void ForwardKinematics::dh_flange_block(const Joints* qs, Vec3* out) const {
-  constexpr std::size_t w_n = kBatchWidth;
-  double theta[kDof][w_n], st[kDof][w_n], ct[kDof][w_n];
-  for (int i = 0; i < kDof; ++i) {
-    for (std::size_t w = 0; w < w_n; ++w) theta[i][w] = qs[w][i] + offset_rad[i];
-  }
-  sincos_fast(&theta[0][0], &st[0][0], &ct[0][0], kDof * w_n);
-  // Columns x, y, z of the rotation and the origin; component c of lane w is [c][w].
-  double x[3][w_n], y[3][w_n], z[3][w_n], o[3][w_n];
-  for (int c = 0; c < 3; ++c) {
-    for (std::size_t w = 0; w < w_n; ++w) {
-      x[c][w] = c == 0 ? 1.0 : 0.0;
-      y[c][w] = c == 1 ? 1.0 : 0.0;
-      z[c][w] = c == 2 ? 1.0 : 0.0;
-      o[c][w] = 0.0;
-    }
-  }
-  for (int i = 0; i < kDof; ++i) {
-    const double d = d_m[i], a = a_m[i], ca = cos_alpha[i], sa = sin_alpha[i];
-    // The general twist here: a branch on the twist inside the lanes' loop stops the vectorizing.
-    for (int c = 0; c < 3; ++c) {
-      for (std::size_t w = 0; w < w_n; ++w) {
-        const double xr = ct[i][w] * x[c][w] + st[i][w] * y[c][w];
-        const double yr = ct[i][w] * y[c][w] - st[i][w] * x[c][w];
-        o[c][w] = (o[c][w] + d * z[c][w]) + a * xr;
-        const double z_next = ca * z[c][w] - sa * yr;
-        y[c][w] = ca * yr + sa * z[c][w];
-        z[c][w] = z_next;
-        x[c][w] = xr;
-      }
-    }
-  }
-  for (std::size_t w = 0; w < w_n; ++w) out[w] = Vec3(o[0][w], o[1][w], o[2][w]);
 }
 
 }  // namespace apfstar

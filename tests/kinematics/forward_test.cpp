@@ -7,6 +7,7 @@
 #include <cstdint>
 
 #include <random>
+#include <vector>
 
 #include "apfstar/kinematics/fast_trig.hpp"
 #include "test_support.hpp"
@@ -94,8 +95,22 @@ TEST(ForwardKinematics, AgreesWithLiteralEigenProductsOnRandomConfigurations) {
   }
 }
 
+/// The IRB120 with other twists: the patterns the batch compiles (IRB120's own, mirrored, PUMA
+/// 560, Universal Robots) and two it does not (the general block).
+std::vector<Robot> twist_pattern_robots() {
+  std::vector<Robot> robots{irb120(), every_twist_robot()};
+  const double patterns_deg[][kDof] = {
+      {90, 0, 90, -90, 90, 0}, {90, 0, -90, 90, -90, 0}, {90, 0, 0, 90, -90, 0}, {0, 90, 0, -90, 0, 90}};
+  for (const auto& alpha_deg : patterns_deg) {
+    Robot r = irb120();
+    for (int i = 0; i < kDof; ++i) r.joints[i].alpha_rad = deg_to_rad(alpha_deg[i]);
+    robots.push_back(r);
+  }
+  return robots;
+}
+
 TEST(ForwardKinematics, BatchEqualsOneByOne) {
-  for (const Robot& robot : {irb120(), every_twist_robot()}) {
+  for (const Robot& robot : twist_pattern_robots()) {
     const ForwardKinematics fk(robot);
     std::mt19937_64 rng(7);
     std::vector<Joints> qs(257);

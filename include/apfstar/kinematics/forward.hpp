@@ -40,15 +40,18 @@ struct ForwardKinematics {
 
   std::array<double, kDof> d_m{}, a_m{}, cos_alpha{}, sin_alpha{}, offset_rad{};
 
- private:
-  void chain_frames(const Joints& q, FrameSet& out) const;
-  static constexpr std::size_t kBatchWidth = 4;
-  void dh_flange_block(const Joints* qs, Vec3* out) const;
-
   /// Industrial DH tables twist by 0 or +-90 deg: then Rotx(alpha) only moves columns, and the
   /// chain's serial dependency loses a multiply-add per joint (the same values: 0 * v + 1 * w = w).
   enum class Twist : unsigned char { kGeneral, kZero, kPlus90, kMinus90 };
+  static constexpr std::size_t kBatchWidth = 4;
+  /// Flange positions of kBatchWidth configurations, compiled for one robot's twist pattern.
+  using FlangeBlock = void (*)(const ForwardKinematics&, const Joints*, Vec3*);
+
+ private:
+  void chain_frames(const Joints& q, FrameSet& out) const;
+
   std::array<Twist, kDof> twist_{};
+  FlangeBlock flange_block_ = nullptr;
 
   bool chain_ = false;
   std::array<Frame, kDof> origin_{};
