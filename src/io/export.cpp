@@ -12,6 +12,7 @@
 #include "apfstar/io/report_file.hpp"
 #include "apfstar/kinematics/jacobian.hpp"
 #include "apfstar/trajectory/blended_path.hpp"
+#include "csv_table.hpp"
 #include "yaml_fields.hpp"
 
 namespace apfstar {
@@ -38,13 +39,6 @@ std::string trim(const std::string& s) {
   if (a == std::string::npos) return "";
   const auto b = s.find_last_not_of(" \t\r\n");
   return s.substr(a, b - a + 1);
-}
-
-bool parse_double(const std::string& text, double& v) {
-  const std::string t = trim(text);
-  if (t.empty()) return false;
-  const auto r = std::from_chars(t.data(), t.data() + t.size(), v);
-  return r.ec == std::errc() && r.ptr == t.data() + t.size() && std::isfinite(v);
 }
 
 /// The joint value in degrees as written: fixed decimals, no negative zero.
@@ -123,37 +117,14 @@ std::string trajectory_csv(std::span<const TrajectoryState> samples) {
 }
 
 std::vector<TrajectoryState> read_trajectory_csv(const std::string& text, const std::string& name) {
-  const std::string header = trim(trajectory_csv({}));
+  io::CsvTable table(text, {.file = name,
+                            .header = trim(trajectory_csv({})),
+                            .header_prefix = false,
+                            .trim = true,
+                            .max_rows = kMaxRows});
   std::vector<TrajectoryState> out;
-  std::istringstream in(text);
-  std::string line;
-  int line_no = 0;
-  bool seen_header = false;
-  while (std::getline(in, line)) {
-    ++line_no;
-    line = trim(line);
-    if (line.empty()) continue;
-    const std::string where = name + ": line " + std::to_string(line_no);
-    if (!seen_header) {
-      if (line != header) throw InputError(where + ": expected the header '" + header + "'");
-      seen_header = true;
-      continue;
-    }
-    if (out.size() >= kMaxRows)
-      throw InputError(name + ": more than " + std::to_string(kMaxRows) + " rows");
-    const std::vector<std::string> cells = split(line, ',');
-    if (cells.size() != 1 + 3 * kDof) {
-      throw InputError(where + ": expected " + std::to_string(1 + 3 * kDof) + " values, got " +
-                       std::to_string(cells.size()));
-    }
-    const std::vector<std::string> columns = split(header, ',');
-    double v[1 + 3 * kDof];
-    for (std::size_t c = 0; c < cells.size(); ++c) {
-      if (!parse_double(cells[c], v[c])) {
-        throw InputError(where + ", column " + columns[c] + ": '" + cells[c] +
-                         "' is not a finite number");
-      }
-    }
+  while (table.next()) {
+    const std::span<const double> v = table.row();
     TrajectoryState s;
     s.time_s = v[0];
     for (int j = 0; j < kDof; ++j) {
@@ -162,10 +133,9 @@ std::vector<TrajectoryState> read_trajectory_csv(const std::string& text, const 
       s.acceleration_rad_s2[j] = v[1 + 2 * kDof + j];
     }
     if (!out.empty() && !(s.time_s > out.back().time_s))
-      throw InputError(where + ", column t: times must increase");
+      throw InputError(table.where() + ", column t: times must increase");
     out.push_back(s);
   }
-  if (!seen_header) throw InputError(name + ": empty file, expected the header '" + header + "'");
   if (out.empty()) throw InputError(name + ": no samples");
   return out;
 }
@@ -456,7 +426,7 @@ RapidModuleFile read_rapid_module(const std::string& text, const std::string& na
         Joints q;
         for (int j = 0; j < kDof; ++j) {
           double deg = 0;
-          if (!parse_double(joints[static_cast<std::size_t>(j)], deg))
+          if (!io::parse_finite(trim(joints[static_cast<std::size_t>(j)]), deg))
             fail("jointtarget " + id + ": '" + joints[static_cast<std::size_t>(j)] +
                  "' is not a number");
           q[j] = deg_to_rad(deg);

@@ -1,12 +1,11 @@
 #include "apfstar/io/report_file.hpp"
 
-#include <algorithm>
 #include <charconv>
 #include <cmath>
 #include <span>
-#include <sstream>
 
 #include "apfstar/core/error.hpp"
+#include "csv_table.hpp"
 #include "yaml_fields.hpp"
 
 namespace apfstar {
@@ -36,52 +35,13 @@ void put_path(nlohmann::json& j, const PathMetrics& m, std::span<const Joints> p
 }
 
 std::vector<Joints> read_csv(const std::string& text, const std::string& file) {
+  io::CsvTable table(text, {.file = file,
+                            .header = "q1,q2,q3,q4,q5,q6",
+                            .header_prefix = true,  // path.csv has always allowed more after q6
+                            .trim = false,
+                            .max_rows = kMaxPathRows});
   std::vector<Joints> path;
-  std::istringstream in(text);
-  std::string line;
-  int line_no = 0;
-  bool header = false;
-  while (std::getline(in, line)) {
-    ++line_no;
-    if (!line.empty() && line.back() == '\r') line.pop_back();
-    if (line.empty()) continue;
-    if (!header) {
-      if (line.rfind("q1,q2,q3,q4,q5,q6", 0) != 0) {
-        throw InputError(file + ": line " + std::to_string(line_no) +
-                         ": expected the header 'q1,q2,q3,q4,q5,q6'");
-      }
-      header = true;
-      continue;
-    }
-    if (path.size() >= kMaxPathRows) {
-      throw InputError(file + ": more than " + std::to_string(kMaxPathRows) + " rows");
-    }
-    const auto commas = std::count(line.begin(), line.end(), ',');
-    if (commas > kDof - 1) {
-      throw InputError(file + ": line " + std::to_string(line_no) + ": expected 6 values, got " +
-                       std::to_string(commas + 1));
-    }
-    Joints q;
-    std::size_t pos = 0;
-    for (int i = 0; i < kDof; ++i) {
-      const std::size_t end = i + 1 < kDof ? line.find(',', pos) : line.size();
-      if (end == std::string::npos) {
-        throw InputError(file + ": line " + std::to_string(line_no) + ": expected 6 values, got " +
-                         std::to_string(i + 1));
-      }
-      const std::string cell = line.substr(pos, end - pos);
-      double v = 0;
-      const auto r = std::from_chars(cell.data(), cell.data() + cell.size(), v);
-      if (r.ec != std::errc() || r.ptr != cell.data() + cell.size() || !std::isfinite(v)) {
-        throw InputError(file + ": line " + std::to_string(line_no) + ", column q" +
-                         std::to_string(i + 1) + ": '" + cell + "' is not a finite number");
-      }
-      q[i] = v;
-      pos = end + 1;
-    }
-    path.push_back(q);
-  }
-  if (!header) throw InputError(file + ": empty file, expected the header 'q1,q2,q3,q4,q5,q6'");
+  while (table.next()) path.push_back(Eigen::Map<const Joints>(table.row().data()));
   if (path.empty()) throw InputError(file + ": the path has no rows");
   return path;
 }
