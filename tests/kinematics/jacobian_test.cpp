@@ -5,33 +5,23 @@
 
 #include <random>
 
+#include "kinematics/finite_difference.hpp"
 #include "test_support.hpp"
 
 namespace apfstar {
 namespace {
 
-// Angular velocity from a finite rotation difference: vee(R(q+h) R(q-h)^T) / 2h.
-Vec3 rotation_rate(const Mat3& plus, const Mat3& minus, double h) {
-  const Eigen::AngleAxisd aa(plus * minus.transpose());
-  return aa.axis() * aa.angle() / (2 * h);
-}
-
 TEST(Jacobian, FlangeJacobianMatchesFiniteDifferences) {
   const Robot robot = irb120();
   const ForwardKinematics fk(robot);
   std::mt19937_64 rng(11);
-  const double h = 1e-6;
   for (int k = 0; k < test::scaled(2000); ++k) {
     const Joints q = test::random_joints(robot, rng);
     const Jacobian6 j = flange_jacobian(fk, fk.frames(q));
+    const Jacobian6 fd = test::finite_difference_flange_jacobian(fk, q);
     for (int i = 0; i < kDof; ++i) {
-      Joints qp = q, qm = q;
-      qp[i] += h;
-      qm[i] -= h;
-      const Frame fp = fk.flange(qp), fm = fk.flange(qm);
-      const Vec3 v = (fp.origin_m - fm.origin_m) / (2 * h);
-      ASSERT_LT((j.block<3, 1>(0, i) - v).norm(), 1e-8) << "joint " << i;
-      ASSERT_LT((j.block<3, 1>(3, i) - rotation_rate(fp.rotation, fm.rotation, h)).norm(), 1e-8);
+      ASSERT_LT((j.block<3, 1>(0, i) - fd.block<3, 1>(0, i)).norm(), 1e-8) << "joint " << i;
+      ASSERT_LT((j.block<3, 1>(3, i) - fd.block<3, 1>(3, i)).norm(), 1e-8);
     }
   }
 }
@@ -41,19 +31,15 @@ TEST(Jacobian, PointJacobianOfAPointFixedOnEachLink) {
   const ForwardKinematics fk(robot);
   std::mt19937_64 rng(12);
   std::uniform_real_distribution<double> u(-0.3, 0.3);
-  const double h = 1e-6;
   for (int k = 0; k < test::scaled(2000); ++k) {
     const Joints q = test::random_joints(robot, rng);
     const FrameSet f = fk.frames(q);
     const int link = k % (kDof + 1);
     const Vec3 local(u(rng), u(rng), u(rng));
     const PositionJacobian j = point_jacobian(fk, f, link, f[link].apply(local));
+    const PositionJacobian fd = test::finite_difference_point_jacobian(fk, q, link, local);
     for (int i = 0; i < kDof; ++i) {
-      Joints qp = q, qm = q;
-      qp[i] += h;
-      qm[i] -= h;
-      const Vec3 v = (fk.frames(qp)[link].apply(local) - fk.frames(qm)[link].apply(local)) / (2 * h);
-      ASSERT_LT((j.col(i) - v).norm(), 1e-8) << "link " << link << " joint " << i;
+      ASSERT_LT((j.col(i) - fd.col(i)).norm(), 1e-8) << "link " << link << " joint " << i;
       if (i >= link) {
         ASSERT_EQ(j.col(i).norm(), 0.0);  // later joints do not move the link
       }

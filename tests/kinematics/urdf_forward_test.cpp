@@ -8,6 +8,7 @@
 #include "apfstar/kinematics/forward.hpp"
 #include "apfstar/kinematics/inverse.hpp"
 #include "apfstar/kinematics/jacobian.hpp"
+#include "kinematics/finite_difference.hpp"
 #include "robot/urdf_fixtures.hpp"
 #include "test_support.hpp"
 
@@ -78,17 +79,10 @@ TEST(UrdfForward, GeneralChainMatchesTheProductOfItsJointOrigins) {
   EXPECT_LT(worst, 1e-12);
 }
 
-// Angular velocity from two orientations h apart (as tests/kinematics/jacobian_test.cpp).
-Vec3 rotation_rate(const Mat3& plus, const Mat3& minus, double h) {
-  const Eigen::AngleAxisd aa(plus * minus.transpose());
-  return aa.axis() * aa.angle() / (2 * h);
-}
-
 void expect_jacobians_match_finite_differences(const Robot& robot, std::uint64_t seed) {
   const ForwardKinematics fk(robot);
   std::mt19937_64 rng(seed);
   std::uniform_real_distribution<double> u(-0.3, 0.3);
-  const double h = 1e-6;
   for (int k = 0; k < test::scaled(1000); ++k) {
     const Joints q = test::random_joints(robot, rng);
     const FrameSet f = fk.frames(q);
@@ -96,18 +90,12 @@ void expect_jacobians_match_finite_differences(const Robot& robot, std::uint64_t
     const int link = k % (kDof + 1);
     const Vec3 local(u(rng), u(rng), u(rng));
     const PositionJacobian jp = point_jacobian(fk, f, link, f[link].apply(local));
+    const Jacobian6 fd = test::finite_difference_flange_jacobian(fk, q);
+    const PositionJacobian fdp = test::finite_difference_point_jacobian(fk, q, link, local);
     for (int i = 0; i < kDof; ++i) {
-      Joints qp = q, qm = q;
-      qp[i] += h;
-      qm[i] -= h;
-      const FrameSet fp = fk.frames(qp), fm = fk.frames(qm);
-      const Vec3 v = (fp[kDof].origin_m - fm[kDof].origin_m) / (2 * h);
-      ASSERT_LT((j.block<3, 1>(0, i) - v).norm(), 1e-8) << "joint " << i;
-      ASSERT_LT(
-          (j.block<3, 1>(3, i) - rotation_rate(fp[kDof].rotation, fm[kDof].rotation, h)).norm(),
-          1e-8);
-      const Vec3 vp = (fp[link].apply(local) - fm[link].apply(local)) / (2 * h);
-      ASSERT_LT((jp.col(i) - vp).norm(), 1e-8) << "link " << link << " joint " << i;
+      ASSERT_LT((j.block<3, 1>(0, i) - fd.block<3, 1>(0, i)).norm(), 1e-8) << "joint " << i;
+      ASSERT_LT((j.block<3, 1>(3, i) - fd.block<3, 1>(3, i)).norm(), 1e-8);
+      ASSERT_LT((jp.col(i) - fdp.col(i)).norm(), 1e-8) << "link " << link << " joint " << i;
     }
   }
 }
