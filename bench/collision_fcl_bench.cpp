@@ -47,8 +47,21 @@ void BM_OurFullCheck(benchmark::State& state) {
   const Scene s = make_scene(static_cast<int>(state.range(0)));
   const CollisionModel model(irb120(), s.spheres);
   std::size_t k = 0;
+  LinkGeometry g;  // scratch, as on FCL's side below
   for (auto _ : state) {
-    benchmark::DoNotOptimize(model.clearance_m(s.configs[k++ & 255]));
+    benchmark::DoNotOptimize(model.clearance_m(s.configs[k++ & 255], g));
+  }
+}
+
+/// What both sides share: FK and placing the capsules (the FCL side uses our placement).
+void BM_FkAndPlacement(benchmark::State& state) {
+  const Scene s = make_scene(2);
+  const CollisionModel model(irb120(), s.spheres);
+  std::size_t k = 0;
+  LinkGeometry g;
+  for (auto _ : state) {
+    model.geometry(s.configs[k++ & 255], g);
+    benchmark::DoNotOptimize(g.capsules[0].a_m.x());
   }
 }
 
@@ -115,6 +128,7 @@ void BM_CertifiedSegment10DegOpenSpace(benchmark::State& state) {
 
 BENCHMARK(BM_OurFullCheck)->Arg(2)->Arg(8)->Arg(32)->Arg(128);
 BENCHMARK(BM_FclFullCheck)->Arg(2)->Arg(8)->Arg(32)->Arg(128);
+BENCHMARK(BM_FkAndPlacement);
 BENCHMARK(BM_CertifiedSegment10DegOpenSpace);
 
 class RatioReporter : public benchmark::ConsoleReporter {
@@ -131,11 +145,17 @@ int main(int argc, char** argv) {
   benchmark::Initialize(&argc, argv);
   RatioReporter reporter;
   benchmark::RunSpecifiedBenchmarks(&reporter);
-  std::printf("\nfull check of one configuration (CPU ns): n, ours, FCL, FCL/ours\n");
+  const double shared = g_ns["BM_FkAndPlacement"];
+  std::printf("\nfull check of one configuration (CPU ns): n, ours, FCL, FCL/ours, and the same ratio\n"
+              "without the FK and placement both sides share (%.1f ns)\n", shared);
   for (int n : {2, 8, 32, 128}) {
     const double ours = g_ns["BM_OurFullCheck/" + std::to_string(n)];
     const double fcl = g_ns["BM_FclFullCheck/" + std::to_string(n)];
-    if (ours > 0) std::printf("  %4d  %8.1f  %9.1f  %6.1fx\n", n, ours, fcl, fcl / ours);
+    if (ours > 0) {
+      std::printf("  %4d  %8.1f  %9.1f  %6.1fx", n, ours, fcl, fcl / ours);
+      if (shared > 0 && ours > shared) std::printf("  %6.1fx", (fcl - shared) / (ours - shared));
+      std::printf("\n");
+    }
   }
   benchmark::Shutdown();
   return 0;

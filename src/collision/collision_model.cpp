@@ -15,6 +15,11 @@ double motion_bound(const Robot& robot, const LinkCapsule& c, int j) {
   return joint_motion_bound_m(robot, c, j);
 }
 
+CapsuleBounds bounds_of(const Capsule& c, double reach_m) {
+  const Vec3 axis = c.b_m - c.a_m;
+  return {axis, axis.squaredNorm(), c.a_m + 0.5 * axis, reach_m};
+}
+
 }  // namespace
 
 CollisionModel::CollisionModel(const Robot& robot, std::vector<Sphere> obstacles,
@@ -46,13 +51,17 @@ CollisionModel::CollisionModel(const Robot& robot, std::vector<Sphere> obstacles
                                 " capsules");
   }
   for (ModelCapsule& c : capsules_) {
+    c.reach_m = 0.5 * (c.link.end_m - c.link.start_m).norm() + c.link.radius_m;
     for (int j = 0; j < kDof; ++j) c.motion_bound_m[j] = c.moving ? motion_bound(robot_, c.link, j) : 0.0;
   }
   // Static capsules (the base column) are placed once: their frame does not depend on q.
   const FrameSet home = fk_.frames(Joints::Zero());
   for (std::size_t i = 0; i < capsules_.size(); ++i) {
     const LinkCapsule& c = capsules_[i].link;
-    if (!capsules_[i].moving) static_world_[i] = {home[c.frame].apply(c.start_m), home[c.frame].apply(c.end_m), c.radius_m};
+    if (!capsules_[i].moving) {
+      static_world_[i] = {home[c.frame].apply(c.start_m), home[c.frame].apply(c.end_m), c.radius_m};
+      static_bounds_[i] = bounds_of(static_world_[i], capsules_[i].reach_m);
+    }
   }
 }
 
@@ -62,37 +71,28 @@ void CollisionModel::geometry(const Joints& q, LinkGeometry& out) const {
   for (std::size_t i = 0; i < n; ++i) {
     if (!capsules_[i].moving) {
       out.capsules[i] = static_world_[i];
+      out.bounds[i] = static_bounds_[i];
       continue;
     }
     const LinkCapsule& c = capsules_[i].link;
     const Frame& f = out.frames[c.frame];
     out.capsules[i] = {f.apply(c.start_m), f.apply(c.end_m), c.radius_m};
+    out.bounds[i] = bounds_of(out.capsules[i], capsules_[i].reach_m);
   }
 }
 
 ClosestPair CollisionModel::closest(const LinkGeometry& g) const {
   ClosestPair best;
-  for (const int i : obstacle_capsules_) {
-    const Capsule& c = g.capsules[i];
-    for (std::size_t o = 0; o < obstacles_.size(); ++o) {
-      const double d = capsule_sphere_distance_m(c, obstacles_[o]);
-      if (d < best.distance_m) {
-        best.kind = ClosestPair::Kind::kObstacle;
-        best.capsule = i;
-        best.other = static_cast<int>(o);
-        best.distance_m = d;
-      }
-    }
-  }
-  for (const auto& p : self_pairs_) {
-    const double d = capsule_capsule_distance_m(g.capsules[p[0]], g.capsules[p[1]]);
-    if (d < best.distance_m) {
-      best.kind = ClosestPair::Kind::kSelf;
-      best.capsule = p[0];
-      best.other = p[1];
-      best.distance_m = d;
-    }
-  }
+  for_each_pair(
+      g, [&](const PairIndex&) { return best.distance_m; },
+      [&](const PairIndex& pair, double d) {
+        if (d < best.distance_m) {
+          best.kind = pair.kind;
+          best.capsule = pair.capsule;
+          best.other = pair.other;
+          best.distance_m = d;
+        }
+      });
   // The closest points of the winning pair only (the loop above compares values).
   if (best.kind == ClosestPair::Kind::kObstacle) {
     const SurfaceDistance s = capsule_sphere_distance(g.capsules[best.capsule], obstacles_[best.other]);
@@ -114,14 +114,13 @@ ClosestPair CollisionModel::closest(const Joints& q) const {
 
 double CollisionModel::clearance_m(const Joints& q) const {
   LinkGeometry g;
-  geometry(q, g);
+  return clearance_m(q, g);
+}
+
+double CollisionModel::clearance_m(const Joints& q, LinkGeometry& scratch) const {
+  geometry(q, scratch);
   double best = std::numeric_limits<double>::infinity();
-  for (const int i : obstacle_capsules_) {
-    for (const Sphere& s : obstacles_) best = std::min(best, capsule_sphere_distance_m(g.capsules[i], s));
-  }
-  for (const auto& p : self_pairs_) {
-    best = std::min(best, capsule_capsule_distance_m(g.capsules[p[0]], g.capsules[p[1]]));
-  }
+  for_each_pair(scratch, [&](const PairIndex&) { return best; }, [&](const PairIndex&, double d) { best = std::min(best, d); });
   return best;
 }
 

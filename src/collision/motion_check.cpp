@@ -10,7 +10,6 @@ namespace apfstar {
 SegmentCheck check_segment(const CollisionModel& model, const Joints& a, const Joints& b,
                            const MotionCheckSettings& settings) {
   const auto& caps = model.capsules();
-  const auto& obstacles = model.obstacles();
   const auto& pairs = model.self_pairs();
   const Joints delta = b - a;
   const Joints abs_delta = delta.cwiseAbs();
@@ -44,21 +43,23 @@ SegmentCheck check_segment(const CollisionModel& model, const Joints& a, const J
     double dt = std::numeric_limits<double>::infinity();
     double here = std::numeric_limits<double>::infinity();
     bool contact = false;
-    for (const int i : model.obstacle_capsules()) {
-      for (const Sphere& s : obstacles) {
-        const double d = capsule_sphere_distance_m(g.capsules[i], s);
-        here = std::min(here, d);
-        if (d <= floor_m) contact = true;
-        if (capsule_rate[i] > 0) dt = std::min(dt, (d - settings.margin_m) / capsule_rate[i]);
-      }
-    }
-    for (std::size_t k = 0; k < pairs.size(); ++k) {
-      const double d = capsule_capsule_distance_m(g.capsules[pairs[k][0]], g.capsules[pairs[k][1]]);
+    // Metres per unit t at which the pair's distance can shrink.
+    const auto rate = [&](const PairIndex& p) {
+      if (p.kind == ClosestPair::Kind::kObstacle) return capsule_rate[p.capsule];
+      const auto k = static_cast<std::size_t>(p.self_pair);
+      return k < n_pairs ? pair_rate[k] : capsule_rate[p.capsule] + capsule_rate[p.other];
+    };
+    // A pair matters while it can lower `here`, shorten the step or touch.
+    const auto limit = [&](const PairIndex& p) {
+      const double r = rate(p);
+      return std::max({here, floor_m, r > 0 ? settings.margin_m + dt * r : here});
+    };
+    model.for_each_pair(g, limit, [&](const PairIndex& p, double d) {
       here = std::min(here, d);
       if (d <= floor_m) contact = true;
-      const double r = k < n_pairs ? pair_rate[k] : capsule_rate[pairs[k][0]] + capsule_rate[pairs[k][1]];
+      const double r = rate(p);
       if (r > 0) dt = std::min(dt, (d - settings.margin_m) / r);
-    }
+    });
     out.min_clearance_m = std::min(out.min_clearance_m, here);
     if (contact) {
       out.collision_free = false;

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <utility>
 
 #include "apfstar/geometry/distance.hpp"
@@ -104,38 +105,33 @@ double JointPotential::evaluate(const Joints& q, Joints* gradient) const {
   Joints pair_grad = Joints::Zero();  // sum of the pair terms' gradients (without rho)
 
   const auto& caps = model_->capsules();
-  // One pair term of Eq. (20): the cheap distance rejects first; only a pair inside d_o pays for
-  // its closest points. A frame < 0 is a static shape (obstacle, base column): no gradient.
-  const auto add_pair = [&](double d, const auto& closest_points, int first_frame, int second_frame) {
+  // The pair terms of Eq. (20): pairs beyond d_o are rejected by the pair loop's bound or its
+  // cheap distance; only a pair inside d_o pays for its closest points. A static shape (obstacle,
+  // base column) gets no gradient.
+  const auto limit = [&](const PairIndex& pair) {
+    return pair.kind == ClosestPair::Kind::kSelf && !p.repel_self ? -std::numeric_limits<double>::infinity()
+                                                                 : p.influence_m;
+  };
+  model_->for_each_pair(g, limit, [&](const PairIndex& pair, double d) {
     if (d > p.influence_m) return;
     const Repulsion r = repulsion(d, p);
     pair_sum += r.value;
     if constexpr (kWithGradient) {
-      const SurfaceDistance sd = closest_points();
+      const bool obstacle = pair.kind == ClosestPair::Kind::kObstacle;
+      const Capsule& c1 = g.capsules[pair.capsule];
+      const SurfaceDistance sd = obstacle ? capsule_sphere_distance(c1, model_->obstacles()[pair.other])
+                                          : capsule_capsule_distance(c1, g.capsules[pair.other]);
       const Vec3 w = sd.on_first_m - sd.on_second_m;
       const double wn = w.norm();
       if (!(wn > 0.0)) return;
       const Vec3 unit = w / wn;
-      if (first_frame >= 0) add_point_gradient(model_->kinematics(), frames, first_frame, sd.on_first_m, unit, r.slope, pair_grad);
-      if (second_frame >= 0) add_point_gradient(model_->kinematics(), frames, second_frame, sd.on_second_m, unit, -r.slope, pair_grad);
+      const ModelCapsule& m1 = caps[pair.capsule];
+      if (m1.moving) add_point_gradient(model_->kinematics(), frames, m1.link.frame, sd.on_first_m, unit, r.slope, pair_grad);
+      if (!obstacle && caps[pair.other].moving) {
+        add_point_gradient(model_->kinematics(), frames, caps[pair.other].link.frame, sd.on_second_m, unit, -r.slope, pair_grad);
+      }
     }
-  };
-  for (const int i : model_->obstacle_capsules()) {
-    const Capsule& c = g.capsules[i];
-    for (const Sphere& s : model_->obstacles()) {
-      add_pair(capsule_sphere_distance_m(c, s), [&] { return capsule_sphere_distance(c, s); }, caps[i].link.frame, -1);
-    }
-  }
-  if (p.repel_self) {
-    for (const auto& pair : model_->self_pairs()) {
-      const Capsule& c1 = g.capsules[pair[0]];
-      const Capsule& c2 = g.capsules[pair[1]];
-      const ModelCapsule& m1 = caps[pair[0]];
-      const ModelCapsule& m2 = caps[pair[1]];
-      add_pair(capsule_capsule_distance_m(c1, c2), [&] { return capsule_capsule_distance(c1, c2); },
-               m1.moving ? m1.link.frame : -1, m2.moving ? m2.link.frame : -1);
-    }
-  }
+  });
   const double u = u_att + rho * pair_sum;
 
   if constexpr (kWithGradient) {

@@ -3,7 +3,9 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <random>
+#include <vector>
 
 #include "test_support.hpp"
 
@@ -86,6 +88,68 @@ TEST(CollisionModel, ClearanceIsTheSmallestPairDistanceByBruteForce) {
                   pair.distance_m, 1e-12);
     }
   }
+}
+
+/// The pair loop's bounds reject only pairs that do not matter: every pair closer than the
+/// limit is visited with its exact distance, and the clearance equals the minimum over all pairs
+/// computed one by one, bit for bit.
+TEST(CollisionModel, PairLoopSkipsOnlyPairsBeyondItsLimit) {
+  const Robot robot = irb120();
+  std::mt19937_64 rng(11);
+  std::uniform_real_distribution<double> pos(-0.9, 0.9), zpos(-0.2, 1.2), rad(0.01, 0.2), lim(-0.05, 0.6);
+  int skipped = 0, visited = 0;
+  for (int k = 0; k < test::scaled(3000); ++k) {
+    std::vector<Sphere> obstacles;
+    const int n = 1 + k % 32;
+    for (int i = 0; i < n; ++i) obstacles.push_back({Vec3(pos(rng), pos(rng), zpos(rng)), rad(rng)});
+    const CollisionModel model(robot, obstacles, ToolCapsule{0.1, 0.02, 0.0});
+    const Joints q = test::random_joints(robot, rng);
+    LinkGeometry g;
+    model.geometry(q, g);
+    const auto exact = [&](const PairIndex& p) {
+      return p.kind == ClosestPair::Kind::kObstacle ? capsule_sphere_distance_m(g.capsules[p.capsule], obstacles[p.other])
+                                                    : capsule_capsule_distance_m(g.capsules[p.capsule], g.capsules[p.other]);
+    };
+    double expected = std::numeric_limits<double>::infinity();
+    for (const int c : model.obstacle_capsules()) {
+      for (const Sphere& s : obstacles) expected = std::min(expected, capsule_sphere_distance_m(g.capsules[c], s));
+    }
+    for (const auto& p : model.self_pairs()) {
+      expected = std::min(expected, capsule_capsule_distance_m(g.capsules[p[0]], g.capsules[p[1]]));
+    }
+    ASSERT_EQ(model.clearance_m(q), expected) << "case " << k;
+    ASSERT_EQ(model.clearance_m(q, g), expected) << "case " << k;
+    ASSERT_EQ(model.closest(q).distance_m, expected) << "case " << k;
+
+    const double limit = lim(rng);
+    std::vector<PairIndex> seen;
+    model.for_each_pair(
+        g, [&](const PairIndex&) { return limit; },
+        [&](const PairIndex& p, double d) {
+          ASSERT_EQ(d, exact(p));
+          seen.push_back(p);
+        });
+    const auto was_seen = [&](ClosestPair::Kind kind, int a, int b) {
+      return std::any_of(seen.begin(), seen.end(),
+                         [&](const PairIndex& p) { return p.kind == kind && p.capsule == a && p.other == b; });
+    };
+    for (const int c : model.obstacle_capsules()) {
+      for (int o = 0; o < n; ++o) {
+        const PairIndex p{ClosestPair::Kind::kObstacle, c, o, -1};
+        const bool seen_here = was_seen(p.kind, c, o);
+        ASSERT_TRUE(seen_here || !(exact(p) < limit)) << "case " << k << " capsule " << c << " obstacle " << o;
+        seen_here ? ++visited : ++skipped;
+      }
+    }
+    for (const auto& sp : model.self_pairs()) {
+      const PairIndex p{ClosestPair::Kind::kSelf, sp[0], sp[1], -1};
+      const bool seen_here = was_seen(p.kind, sp[0], sp[1]);
+      ASSERT_TRUE(seen_here || !(exact(p) < limit)) << "case " << k << " self pair";
+      seen_here ? ++visited : ++skipped;
+    }
+  }
+  // The bounds do reject pairs (else the loop would be the plain one).
+  EXPECT_GT(skipped, visited / 4) << skipped << " skipped, " << visited << " visited";
 }
 
 TEST(CollisionModel, ToolInheritsTheFlangeCapsulesSelfCollisionPartners) {

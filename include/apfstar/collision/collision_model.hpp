@@ -3,10 +3,13 @@
 #pragma once
 
 #include <array>
+#include <cmath>
+#include <limits>
 #include <optional>
 #include <string>
 #include <vector>
 
+#include "apfstar/geometry/distance.hpp"
 #include "apfstar/geometry/shapes.hpp"
 #include "apfstar/kinematics/forward.hpp"
 
@@ -23,10 +26,23 @@ struct ToolCapsule {
   double offset_m = 0.0;
 };
 
+/// What the pair loop needs of a placed capsule beyond its ends, computed once per placement
+/// instead of once per pair: its axis and squared length, and a bounding sphere for rejecting
+/// far pairs without their exact distance.
+/// Left uninitialized on construction (geometry() fills it): the planners build a LinkGeometry
+/// per configuration, millions of times.
+struct CapsuleBounds {
+  Vec3 axis_m;        ///< b_m - a_m
+  double length2_m2;  ///< |axis_m|^2
+  Vec3 centre_m;
+  double reach_m;  ///< half the length plus the radius: the capsule lies in this sphere
+};
+
 /// The robot's capsules in the base frame at one configuration.
 struct LinkGeometry {
   FrameSet frames;
   std::array<Capsule, kMaxCapsules> capsules;
+  std::array<CapsuleBounds, kMaxCapsules> bounds;
 };
 
 /// What a clearance value refers to.
@@ -40,6 +56,14 @@ struct ClosestPair {
   Vec3 on_other_m = Vec3::Zero();    ///< sphere centre or the other capsule's axis point
 };
 
+/// One pair of Eqs. (5)-(6) as CollisionModel::for_each_pair reports it.
+struct PairIndex {
+  ClosestPair::Kind kind = ClosestPair::Kind::kNone;
+  int capsule = -1;    ///< the first capsule
+  int other = -1;      ///< obstacle index (kObstacle) or the second capsule (kSelf)
+  int self_pair = -1;  ///< index into CollisionModel::self_pairs() (kSelf only)
+};
+
 /// A named capsule of the model: where it is fixed and which joints move it.
 struct ModelCapsule {
   LinkCapsule link;
@@ -47,6 +71,8 @@ struct ModelCapsule {
   /// motion_bound_m[j]: an upper bound, valid in every configuration, of how far any point of the
   /// capsule moves per radian of joint j (its largest possible distance to joint j's axis).
   std::array<double, kDof> motion_bound_m{};
+  /// Half the length plus the radius: the capsule lies within this distance of its midpoint.
+  double reach_m = 0.0;
 };
 
 class CollisionModel {
@@ -73,7 +99,21 @@ class CollisionModel {
   [[nodiscard]] ClosestPair closest(const Joints& q) const;
   /// Value only (the fast path of the planners' validity checks).
   [[nodiscard]] double clearance_m(const Joints& q) const;
+  /// The same, placing the capsules in the caller's scratch: a loop over many configurations
+  /// saves constructing a LinkGeometry (its frames and capsules initialize) on every call.
+  [[nodiscard]] double clearance_m(const Joints& q, LinkGeometry& scratch) const;
   [[nodiscard]] bool in_collision(const Joints& q) const { return !(clearance_m(q) > 0.0); }
+
+  /// The one loop over every link-obstacle pair (Eq. 5), then every self pair (Eq. 6), that the
+  /// clearance, the closest pair, the certified motion check and the repulsive potential share.
+  /// visit(pair, distance_m) is called for each pair that may lie closer than limit(pair): a pair
+  /// whose bounding spheres alone prove it at least kPairSlack_m beyond the limit is skipped, so
+  /// a caller must ignore distances >= its limit itself. limit() may tighten as visits go on.
+  template <class Limit, class Visit>
+  void for_each_pair(const LinkGeometry& g, Limit&& limit, Visit&& visit) const;
+  /// Rounding in the exact distances is far below this, so a skipped pair is never one whose
+  /// computed distance would have come out below the limit.
+  static constexpr double kPairSlack_m = 1e-9;
 
   /// "link 'forearm' and obstacle 2" / "links 'upper_arm' and 'wrist'".
   [[nodiscard]] std::string describe(const ClosestPair& pair) const;
@@ -86,6 +126,41 @@ class CollisionModel {
   std::vector<int> obstacle_capsules_;
   std::vector<std::array<int, 2>> self_pairs_;
   std::array<Capsule, kMaxCapsules> static_world_{};  ///< capsules that never move, in the base frame
+  std::array<CapsuleBounds, kMaxCapsules> static_bounds_{};
 };
+
+namespace detail {
+/// True when the points at squared distance axis2_m2 apart cannot come closer than limit_m once
+/// reach_m is taken off: sqrt(axis2) - reach >= limit + slack.
+[[nodiscard]] inline bool beyond_limit(double axis2_m2, double reach_m, double limit_m) noexcept {
+  const double r = limit_m + reach_m + CollisionModel::kPairSlack_m;
+  return !(r > 0.0) || axis2_m2 >= r * r;
+}
+}  // namespace detail
+
+template <class Limit, class Visit>
+void CollisionModel::for_each_pair(const LinkGeometry& g, Limit&& limit, Visit&& visit) const {
+  for (const int i : obstacle_capsules_) {
+    const Capsule& c = g.capsules[i];
+    const CapsuleBounds& b = g.bounds[i];
+    for (std::size_t o = 0; o < obstacles_.size(); ++o) {
+      const Sphere& s = obstacles_[o];
+      const PairIndex pair{ClosestPair::Kind::kObstacle, i, static_cast<int>(o), -1};
+      // capsule_sphere_distance_m with the capsule's axis precomputed: the same value.
+      const double u = detail::closest_parameter(c.a_m, b.axis_m, b.length2_m2, s.center_m);
+      const double axis2 = ((c.a_m + u * b.axis_m) - s.center_m).squaredNorm();
+      const double radii = c.radius_m + s.radius_m;
+      if (detail::beyond_limit(axis2, radii, limit(pair))) continue;
+      visit(pair, std::sqrt(axis2) - c.radius_m - s.radius_m);
+    }
+  }
+  for (std::size_t k = 0; k < self_pairs_.size(); ++k) {
+    const int i = self_pairs_[k][0], j = self_pairs_[k][1];
+    const PairIndex pair{ClosestPair::Kind::kSelf, i, j, static_cast<int>(k)};
+    const double centres2 = (g.bounds[i].centre_m - g.bounds[j].centre_m).squaredNorm();
+    if (detail::beyond_limit(centres2, g.bounds[i].reach_m + g.bounds[j].reach_m, limit(pair))) continue;
+    visit(pair, capsule_capsule_distance_m(g.capsules[i], g.capsules[j]));
+  }
+}
 
 }  // namespace apfstar
