@@ -17,12 +17,13 @@
 #include <vector>
 
 #include "apfstar/io/scenario_file.hpp"
-#include "bench_support.hpp"
 #include "apfstar/kinematics/workspace.hpp"
 #include "apfstar/planning/apf.hpp"
 #include "apfstar/planning/astar.hpp"
 #include "apfstar/planning/path_metrics.hpp"
 #include "apfstar/planning/planner.hpp"
+#include "apfstar/trajectory/shortcut.hpp"
+#include "bench_support.hpp"
 
 namespace {
 
@@ -73,6 +74,28 @@ APFSTAR_PLAN_BENCH(apf_astar, "apf-astar")->Arg(500)->Arg(200000);
 APFSTAR_PLAN_BENCH(apf_joint, "apf-joint")->Arg(500);
 APFSTAR_PLAN_BENCH(apf, "apf")->Arg(500);
 APFSTAR_PLAN_BENCH(astar, "astar")->Arg(500)->Arg(200000);
+
+/// What `apfstar plan` returns by default: the planner's path, measured, then shortened and
+/// smoothed (every new segment certified) and measured again; files aside.
+void BM_PlanAndShorten(benchmark::State& state) {
+  const Problem& p = bench::paper_experiment2();
+  PlanResult r;
+  ShortenedPath s;
+  PathMetrics raw, final_metrics;
+  for (auto _ : state) {
+    r = plan(p);
+    raw = measure_path(*p.model, r.path, p.goal_position_m);
+    s = shorten_path(*p.model, r.path, raw, p.settings);
+    final_metrics = measure_path(*p.model, s.path, p.goal_position_m);
+    benchmark::DoNotOptimize(s.path.data());
+  }
+  state.counters["reached"] = r.success() ? 1 : 0;
+  state.counters["raw_path_m"] = raw.path_length_m;
+  state.counters["path_m"] = final_metrics.path_length_m;
+  state.counters["target_error_m"] = final_metrics.target_error_m;
+  state.counters["collision_free"] = final_metrics.collision_free ? 1 : 0;
+}
+BENCHMARK(BM_PlanAndShorten)->Unit(benchmark::kMicrosecond)->Repetitions(5)->ReportAggregatesOnly(true);
 
 void BM_PotentialGradient(benchmark::State& state) {
   const Problem& p = bench::paper_experiment2();

@@ -17,11 +17,11 @@
 
 #include "apfstar/collision/motion_check.hpp"
 #include "apfstar/io/scenario_file.hpp"
-#include "bench_support.hpp"
 #include "apfstar/kinematics/inverse.hpp"
 #include "apfstar/planning/apf.hpp"
 #include "apfstar/planning/astar.hpp"
 #include "apfstar/planning/planner.hpp"
+#include "bench_support.hpp"
 
 namespace {
 

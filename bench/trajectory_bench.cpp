@@ -10,11 +10,11 @@
 #include <vector>
 
 #include "apfstar/io/scenario_file.hpp"
-#include "bench_support.hpp"
 #include "apfstar/planning/path_metrics.hpp"
 #include "apfstar/planning/planner.hpp"
 #include "apfstar/trajectory/shortcut.hpp"
 #include "apfstar/trajectory/time_parameterization.hpp"
+#include "bench_support.hpp"
 
 namespace {
 
