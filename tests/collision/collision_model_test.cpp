@@ -45,6 +45,21 @@ double sampled_capsule_capsule(const Capsule& a, const Capsule& b) {
   });
 }
 
+/// Where random_spheres puts its spheres: centres in [-xy, xy]^2 x [z_lo, z_hi], radii in [r_lo, r_hi].
+struct SphereBox {
+  double xy_m, z_lo_m, z_hi_m, r_lo_m, r_hi_m;
+};
+
+std::vector<Sphere> random_spheres(std::mt19937_64& rng, int n, const SphereBox& box) {
+  std::uniform_real_distribution<double> xy(-box.xy_m, box.xy_m), z(box.z_lo_m, box.z_hi_m), r(box.r_lo_m, box.r_hi_m);
+  std::vector<Sphere> out;
+  for (int i = 0; i < n; ++i) {
+    const double x = xy(rng), y = xy(rng);
+    out.push_back({Vec3(x, y, z(rng)), r(rng)});
+  }
+  return out;
+}
+
 TEST(CollisionModel, Irb120CapsulesAtHomeSitWhereTheArmIs) {
   const CollisionModel model(irb120(), {});
   LinkGeometry g;
@@ -62,11 +77,8 @@ TEST(CollisionModel, Irb120CapsulesAtHomeSitWhereTheArmIs) {
 TEST(CollisionModel, ClearanceIsTheSmallestPairDistanceByBruteForce) {
   const Robot robot = irb120();
   std::mt19937_64 rng(5);
-  std::uniform_real_distribution<double> pos(-0.7, 0.7), zpos(-0.2, 1.0), rad(0.02, 0.15);
   for (int k = 0; k < test::scaled(1000); ++k) {
-    std::vector<Sphere> obstacles;
-    const int n = 1 + k % 6;
-    for (int i = 0; i < n; ++i) obstacles.push_back({Vec3(pos(rng), pos(rng), zpos(rng)), rad(rng)});
+    const std::vector<Sphere> obstacles = random_spheres(rng, 1 + k % 6, {0.7, -0.2, 1.0, 0.02, 0.15});
     const CollisionModel model(robot, obstacles, ToolCapsule{0.1, 0.02, 0.0});
     const Joints q = test::random_joints(robot, rng);
     LinkGeometry g;
@@ -96,12 +108,11 @@ TEST(CollisionModel, ClearanceIsTheSmallestPairDistanceByBruteForce) {
 TEST(CollisionModel, PairLoopSkipsOnlyPairsBeyondItsLimit) {
   const Robot robot = irb120();
   std::mt19937_64 rng(11);
-  std::uniform_real_distribution<double> pos(-0.9, 0.9), zpos(-0.2, 1.2), rad(0.01, 0.2), lim(-0.05, 0.6);
+  std::uniform_real_distribution<double> lim(-0.05, 0.6);
   int skipped = 0, visited = 0;
   for (int k = 0; k < test::scaled(3000); ++k) {
-    std::vector<Sphere> obstacles;
     const int n = 1 + k % 32;
-    for (int i = 0; i < n; ++i) obstacles.push_back({Vec3(pos(rng), pos(rng), zpos(rng)), rad(rng)});
+    const std::vector<Sphere> obstacles = random_spheres(rng, n, {0.9, -0.2, 1.2, 0.01, 0.2});
     const CollisionModel model(robot, obstacles, ToolCapsule{0.1, 0.02, 0.0});
     const Joints q = test::random_joints(robot, rng);
     LinkGeometry g;
