@@ -1,5 +1,6 @@
 #include "csv_table.hpp"
 
+#include <algorithm>
 #include <charconv>
 #include <cmath>
 #include <utility>
@@ -60,11 +61,13 @@ bool CsvTable::next() {
     }
     if (rows_ >= layout_.max_rows)
       throw InputError(layout_.file + ": more than " + std::to_string(layout_.max_rows) + " rows");
-    split(line, cells_);
-    if (cells_.size() != columns_.size()) {
+    // Counted before splitting: a hostile line of millions of commas allocates nothing.
+    const auto n_cells = static_cast<std::size_t>(std::count(line.begin(), line.end(), ',')) + 1;
+    if (n_cells != columns_.size()) {
       throw InputError(where() + ": expected " + std::to_string(columns_.size()) + " values, got " +
-                       std::to_string(cells_.size()));
+                       std::to_string(n_cells));
     }
+    split(line, cells_);
     for (std::size_t c = 0; c < cells_.size(); ++c) {
       if (!parse_finite(layout_.trim ? trimmed(cells_[c]) : cells_[c], values_[c])) {
         throw InputError(where() + ", column " + columns_[c] + ": '" + std::string(cells_[c]) +
