@@ -8,13 +8,13 @@
 #include "apfstar/core/error.hpp"
 
 namespace apfstar::io {
-namespace {
-
 std::string_view trimmed(std::string_view s) {
   const auto a = s.find_first_not_of(" \t\r\n");
   if (a == std::string_view::npos) return {};
   return s.substr(a, s.find_last_not_of(" \t\r\n") - a + 1);
 }
+
+namespace {
 
 void split(std::string_view s, std::vector<std::string_view>& out) {
   out.clear();

@@ -11,6 +11,9 @@
 
 namespace apfstar::io {
 
+/// `s` without surrounding spaces, tabs and line ends.
+[[nodiscard]] std::string_view trimmed(std::string_view s);
+
 /// The whole of `text` as a finite number, with no surrounding whitespace; false otherwise.
 [[nodiscard]] bool parse_finite(std::string_view text, double& v);
 

@@ -34,12 +34,7 @@ void append_number(std::string& out, double v) {
   out.append(buf, r.ptr);
 }
 
-std::string trim(const std::string& s) {
-  const auto a = s.find_first_not_of(" \t\r\n");
-  if (a == std::string::npos) return "";
-  const auto b = s.find_last_not_of(" \t\r\n");
-  return s.substr(a, b - a + 1);
-}
+std::string trim(const std::string& s) { return std::string(io::trimmed(s)); }
 
 /// The joint value in degrees as written: fixed decimals, no negative zero.
 std::string degrees_text(double q_rad, int decimals) {
