@@ -30,8 +30,14 @@ set(APFSTAR_WARNINGS -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-co
 
 add_library(apfstar_options INTERFACE)
 target_compile_options(apfstar_options INTERFACE ${APFSTAR_WARNINGS})
+# Nothing reads errno after a math call or traps on a floating-point exception. Without these,
+# every std::sqrt keeps a scalar errno path and a select on a comparison counts as control flow,
+# so the pair loop's distances (distance.hpp) do not vectorize. Neither changes a value computed.
+target_compile_options(apfstar_options INTERFACE -fno-math-errno -fno-trapping-math)
 if(APFSTAR_NATIVE)
-  target_compile_options(apfstar_options INTERFACE -march=native)
+  # g++ 12 reports a false -Wmaybe-uninitialized inside its own AVX-512 intrinsics when Eigen's
+  # Householder code is inlined; the portable build keeps the warning.
+  target_compile_options(apfstar_options INTERFACE -march=native -Wno-maybe-uninitialized)
 endif()
 if(APFSTAR_FUZZ)
   # Coverage instrumentation of everything the fuzz targets reach.

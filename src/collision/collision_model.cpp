@@ -24,7 +24,7 @@ CapsuleBounds bounds_of(const Capsule& c, double reach_m) {
 
 CollisionModel::CollisionModel(const Robot& robot, std::vector<Sphere> obstacles,
                                std::optional<ToolCapsule> tool)
-    : robot_(robot), fk_(robot), obstacles_(std::move(obstacles)) {
+    : robot_(robot), fk_(robot), obstacles_(std::move(obstacles)), obstacle_columns_(obstacles_) {
   for (const LinkCapsule& c : robot_.capsules) capsules_.push_back({c, true, {}});
   const int base = static_cast<int>(capsules_.size());
   capsules_.push_back({robot_.base_column, false, {}});

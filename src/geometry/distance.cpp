@@ -10,4 +10,16 @@ namespace apfstar {
 static_assert(std::is_aggregate_v<SegmentClosestPoints>);
 static_assert(std::is_aggregate_v<SurfaceDistance>);
 
+#if defined(__x86_64__) && !defined(__AVX2__) && !defined(__clang__) && !defined(__SANITIZE_ADDRESS__)
+__attribute__((target_clones("avx2", "default")))
+#endif
+void capsule_sphere_axis2_m2(const CapsuleAxis& axis, const SphereColumns& s, std::size_t first,
+                             std::size_t count, double* __restrict axis2_m2) noexcept {
+  const CapsuleAxis a = axis;  // a local copy, so the compiler keeps it in registers
+  const double* __restrict x = s.x_m.data() + first;
+  const double* __restrict y = s.y_m.data() + first;
+  const double* __restrict z = s.z_m.data() + first;
+  for (std::size_t k = 0; k < count; ++k) axis2_m2[k] = a.squared_distance_m2(x[k], y[k], z[k]);
+}
+
 }  // namespace apfstar

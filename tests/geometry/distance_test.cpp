@@ -15,6 +15,7 @@
 #include <random>
 #include <string>
 #include <utility>
+#include <vector>
 
 #include "geometry/geometry_random.hpp"
 #include "test_support.hpp"
@@ -299,6 +300,47 @@ TEST(CapsuleSphereDistance, AgreesWithBruteForceOnRandomPairs) {
     }
   }
   EXPECT_EQ(failures, 0);
+}
+
+TEST(CapsuleSphereAxis2, EqualsTheOneByOneDistanceBitForBitOnRandomBatches) {
+  // The vectorized kernel of the pair loop against capsule_sphere_distance_m, exactly: batches of
+  // 1-40 spheres (the vector body and its remainder), from every region of random capsules,
+  // zero-length ones included, and a start offset into the columns.
+  std::mt19937_64 rng(314);
+  std::uniform_real_distribution<double> radius(0.0, 0.3), along(-1.0, 2.0);
+  std::uniform_int_distribution<int> count_dist(1, 40), kind_dist(0, 3);
+  const int batches = scaled(10000);
+  int compared = 0, failures = 0;
+  for (int b = 0; b < batches; ++b) {
+    const SegmentPair seg = random_segment_pair(rng);
+    const Capsule cap{seg.a0, std::bernoulli_distribution(0.1)(rng) ? seg.a0 : seg.a1, radius(rng)};
+    const Vec3 axis = cap.b_m - cap.a_m;
+    const int first = std::uniform_int_distribution<int>(0, 3)(rng), count = count_dist(rng);
+    std::vector<Sphere> spheres;
+    for (int k = 0; k < first + count; ++k) {
+      Vec3 centre;
+      switch (kind_dist(rng)) {
+        case 0: centre = cap.a_m + along(rng) * axis; break;  // on the axis line
+        case 1: centre = std::bernoulli_distribution(0.5)(rng) ? cap.a_m : cap.b_m; break;
+        case 2: centre = cap.a_m + along(rng) * axis + log_uniform(rng, -9.0, 0.0) * random_unit(rng); break;
+        default: centre = uniform_box(rng, 2.0); break;
+      }
+      spheres.push_back({centre, radius(rng)});
+    }
+    const SphereColumns columns(spheres);
+    std::vector<double> axis2(count);
+    capsule_sphere_axis2_m2(CapsuleAxis(cap, axis, axis.squaredNorm()), columns, first, count, axis2.data());
+    for (int k = 0; k < count; ++k) {
+      const Sphere& s = spheres[first + k];
+      const double got = std::sqrt(axis2[k]) - cap.radius_m - s.radius_m;
+      ++compared;
+      if (!(got == capsule_sphere_distance_m(cap, s)) && ++failures <= 10) {
+        ADD_FAILURE() << describe(seg) << " centre " << s.center_m.transpose() << ": batch " << got
+                      << ", one by one " << capsule_sphere_distance_m(cap, s);
+      }
+    }
+  }
+  EXPECT_EQ(failures, 0) << "of " << compared;
 }
 
 TEST(CapsuleCapsuleDistance, AgreesWithBruteForceOnRandomPairs) {

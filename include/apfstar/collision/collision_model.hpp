@@ -2,6 +2,7 @@
 // The one place that turns a configuration into link geometry for distance queries.
 #pragma once
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <limits>
@@ -107,21 +108,31 @@ class CollisionModel {
   /// The one loop over every link-obstacle pair (Eq. 5), then every self pair (Eq. 6), that the
   /// clearance, the closest pair, the certified motion check and the repulsive potential share.
   /// visit(pair, distance_m) is called for each pair that may lie closer than limit(pair): a pair
-  /// whose bounding spheres alone prove it at least kPairSlack_m beyond the limit is skipped, so
-  /// a caller must ignore distances >= its limit itself. limit() may tighten as visits go on.
+  /// whose squared axis distance (link-obstacle) or bounding spheres (self) alone prove it at
+  /// least kPairSlack_m beyond the limit is skipped, so a caller must ignore distances >= its
+  /// limit itself. limit() may tighten as visits go on.
   template <class Limit, class Visit>
   void for_each_pair(const LinkGeometry& g, Limit&& limit, Visit&& visit) const;
   /// Rounding in the exact distances is far below this, so a skipped pair is never one whose
   /// computed distance would have come out below the limit.
   static constexpr double kPairSlack_m = 1e-9;
+  /// From this many obstacles on, the pair loop computes each capsule's distances to them in one
+  /// vectorized call (collision_fcl_bench: slower below, up to 3x faster at 128).
+  static constexpr std::size_t kWideFrom = 16;
 
   /// "link 'forearm' and obstacle 2" / "links 'upper_arm' and 'wrist'".
   [[nodiscard]] std::string describe(const ClosestPair& pair) const;
 
  private:
+  /// The link-obstacle part of for_each_pair from kWideFrom obstacles on: each capsule's squared
+  /// distances to a chunk of spheres from one vectorized call, then the same per-pair test.
+  template <class Limit, class Visit>
+  void wide_obstacle_pairs(const LinkGeometry& g, Limit& limit, Visit& visit) const;
+
   Robot robot_;
   ForwardKinematics fk_;
   std::vector<Sphere> obstacles_;
+  SphereColumns obstacle_columns_;  ///< the same spheres as columns, for the vectorized pair loop
   std::vector<ModelCapsule> capsules_;
   std::vector<int> obstacle_capsules_;
   std::vector<std::array<int, 2>> self_pairs_;
@@ -139,19 +150,42 @@ namespace detail {
 }  // namespace detail
 
 template <class Limit, class Visit>
-void CollisionModel::for_each_pair(const LinkGeometry& g, Limit&& limit, Visit&& visit) const {
+void CollisionModel::wide_obstacle_pairs(const LinkGeometry& g, Limit& limit, Visit& visit) const {
+  constexpr std::size_t kChunk = 32;
+  double axis2_m2[kChunk];
+  const SphereColumns& s = obstacle_columns_;
   for (const int i : obstacle_capsules_) {
     const Capsule& c = g.capsules[i];
-    const CapsuleBounds& b = g.bounds[i];
-    for (std::size_t o = 0; o < obstacles_.size(); ++o) {
-      const Sphere& s = obstacles_[o];
-      const PairIndex pair{ClosestPair::Kind::kObstacle, i, static_cast<int>(o), -1};
-      // capsule_sphere_distance_m with the capsule's axis precomputed: the same value.
-      const double u = detail::closest_parameter(c.a_m, b.axis_m, b.length2_m2, s.center_m);
-      const double axis2 = ((c.a_m + u * b.axis_m) - s.center_m).squaredNorm();
-      const double radii = c.radius_m + s.radius_m;
-      if (detail::beyond_limit(axis2, radii, limit(pair))) continue;
-      visit(pair, std::sqrt(axis2) - c.radius_m - s.radius_m);
+    const CapsuleAxis axis(c, g.bounds[i].axis_m, g.bounds[i].length2_m2);
+    for (std::size_t first = 0; first < s.size(); first += kChunk) {
+      const std::size_t count = std::min(kChunk, s.size() - first);
+      capsule_sphere_axis2_m2(axis, s, first, count, axis2_m2);
+      for (std::size_t k = 0; k < count; ++k) {
+        const std::size_t o = first + k;
+        const PairIndex pair{ClosestPair::Kind::kObstacle, i, static_cast<int>(o), -1};
+        if (detail::beyond_limit(axis2_m2[k], c.radius_m + s.radius_m[o], limit(pair))) continue;
+        visit(pair, std::sqrt(axis2_m2[k]) - c.radius_m - s.radius_m[o]);
+      }
+    }
+  }
+}
+
+template <class Limit, class Visit>
+void CollisionModel::for_each_pair(const LinkGeometry& g, Limit&& limit, Visit&& visit) const {
+  if (obstacles_.size() >= kWideFrom) {
+    wide_obstacle_pairs(g, limit, visit);
+  } else {
+    for (const int i : obstacle_capsules_) {
+      const Capsule& c = g.capsules[i];
+      const CapsuleAxis axis(c, g.bounds[i].axis_m, g.bounds[i].length2_m2);
+      for (std::size_t o = 0; o < obstacles_.size(); ++o) {
+        const Sphere& s = obstacles_[o];
+        const PairIndex pair{ClosestPair::Kind::kObstacle, i, static_cast<int>(o), -1};
+        const double axis2 = axis.squared_distance_m2(s.center_m.x(), s.center_m.y(), s.center_m.z());
+        const double radii = c.radius_m + s.radius_m;
+        if (detail::beyond_limit(axis2, radii, limit(pair))) continue;
+        visit(pair, std::sqrt(axis2) - c.radius_m - s.radius_m);
+      }
     }
   }
   for (std::size_t k = 0; k < self_pairs_.size(); ++k) {

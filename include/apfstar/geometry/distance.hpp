@@ -174,6 +174,35 @@ inline void segment_segment_parameters(const Vec3& a0, const Vec3& d1, const Vec
   return ((c.a_m + u * d) - s.center_m).norm() - c.radius_m - s.radius_m;
 }
 
+/// A capsule's axis d = c.b_m - c.a_m (len2 = |d|^2) unpacked, for the pair loop's loops over
+/// spheres.
+struct CapsuleAxis {
+  CapsuleAxis(const Capsule& c, const Vec3& d, double len2)
+      : ax(c.a_m.x()), ay(c.a_m.y()), az(c.a_m.z()), dx(d.x()), dy(d.y()), dz(d.z()),
+        // A zero-length axis gives u = 0 (closest_parameter); dividing by 1 instead keeps the
+        // loops free of branches and the division from trapping, and the zero axis masks it.
+        divisor(len2 > 0.0 ? len2 : 1.0) {}
+
+  /// The squared distance from (x, y, z) to the axis: the same operations in the same order as
+  /// capsule_sphere_distance_m, so sqrt of it minus the radii is that value bit for bit.
+  [[nodiscard]] double squared_distance_m2(double x, double y, double z) const noexcept {
+    const double q = (((x - ax) * dx + (y - ay) * dy) + (z - az) * dz) / divisor;
+    const double lo = q > 0.0 ? q : 0.0;  // clamp01 as two selects (NaN maps to 0)
+    const double u = lo < 1.0 ? lo : 1.0;
+    const double ex = (ax + u * dx) - x, ey = (ay + u * dy) - y, ez = (az + u * dz) - z;
+    return (ex * ex + ey * ey) + ez * ez;
+  }
+
+  double ax, ay, az, dx, dy, dz, divisor;
+};
+
+/// axis2_m2[k] = axis.squared_distance_m2 of sphere first + k's centre, for k < count: one
+/// branch-free loop over the spheres, which vectorizes. Compiled for x86-64 and for AVX2 and
+/// chosen when the program loads, so a portable binary computes four spheres per instruction
+/// where the CPU can (collision_fcl_bench prints the gain for 8 to 128 spheres).
+void capsule_sphere_axis2_m2(const CapsuleAxis& axis, const SphereColumns& s, std::size_t first,
+                             std::size_t count, double* axis2_m2) noexcept;
+
 /// Value-only capsule-capsule signed distance (same result as capsule_capsule_distance).
 [[nodiscard]] inline double capsule_capsule_distance_m(const Capsule& c1,
                                                        const Capsule& c2) noexcept {
