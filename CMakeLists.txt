@@ -39,6 +39,11 @@ if(APFSTAR_FUZZ)
 endif()
 if(APFSTAR_SANITIZE)
   target_compile_options(apfstar_options INTERFACE -fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
+  # Debug (the asan preset) at -O1, as AddressSanitizer advises: the suite runs several times faster
+  # than at -O0, with Debug's assertions kept. g++ 12 then reports a false -Wmaybe-uninitialized
+  # inside libstdc++'s <regex>, so that one warning is off here (the release build keeps it).
+  target_compile_options(apfstar_options INTERFACE $<$<CONFIG:Debug>:-O1>
+    $<$<CXX_COMPILER_ID:GNU>:-Wno-maybe-uninitialized>)
   target_link_options(apfstar_options INTERFACE -fsanitize=address,undefined)
 endif()
 
