@@ -177,11 +177,13 @@ void CollisionModel::for_each_pair(const LinkGeometry& g, Limit&& limit, Visit&&
   } else {
     for (const int i : obstacle_capsules_) {
       const Capsule& c = g.capsules[i];
-      const CapsuleAxis axis(c, g.bounds[i].axis_m, g.bounds[i].length2_m2);
+      const CapsuleBounds& b = g.bounds[i];
       for (std::size_t o = 0; o < obstacles_.size(); ++o) {
         const Sphere& s = obstacles_[o];
         const PairIndex pair{ClosestPair::Kind::kObstacle, i, static_cast<int>(o), -1};
-        const double axis2 = axis.squared_distance_m2(s.center_m.x(), s.center_m.y(), s.center_m.z());
+        // capsule_sphere_distance_m with the capsule's axis precomputed: the same value.
+        const double u = detail::closest_parameter(c.a_m, b.axis_m, b.length2_m2, s.center_m);
+        const double axis2 = ((c.a_m + u * b.axis_m) - s.center_m).squaredNorm();
         const double radii = c.radius_m + s.radius_m;
         if (detail::beyond_limit(axis2, radii, limit(pair))) continue;
         visit(pair, std::sqrt(axis2) - c.radius_m - s.radius_m);
