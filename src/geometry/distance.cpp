@@ -1,6 +1,8 @@
 // The distance kernels are inline in the header (they run in the planner's innermost loop and
 // must inline into their callers). This translation unit compiles the header on its own, so a
-// missing include or a warning in it breaks the library build, not a distant caller.
+// missing include or a warning in it breaks the library build, not a distant caller; and it holds
+// the one kernel that is not inline, the batch over spheres, whose two builds (x86-64 and AVX2)
+// the loader chooses between. Sanitizer, clang (fuzz) and -march builds compile it once.
 #include "apfstar/geometry/distance.hpp"
 
 #include <type_traits>
