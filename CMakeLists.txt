@@ -48,7 +48,9 @@ if(APFSTAR_SANITIZE)
   # Debug (the asan preset) at -O1, as AddressSanitizer advises: the suite runs several times faster
   # than at -O0, with Debug's assertions kept. g++ 12 then reports a false -Wmaybe-uninitialized
   # inside libstdc++'s <regex>, so that one warning is off here (the release build keeps it).
-  target_compile_options(apfstar_options INTERFACE $<$<CONFIG:Debug>:-O1>
+  # -g1 keeps the line tables the sanitizers' stack traces print and drops the rest of the debug
+  # information, which cut a file's compile time by about a fifth.
+  target_compile_options(apfstar_options INTERFACE $<$<CONFIG:Debug>:-O1> $<$<CONFIG:Debug>:-g1>
     $<$<CXX_COMPILER_ID:GNU>:-Wno-maybe-uninitialized>)
   target_link_options(apfstar_options INTERFACE -fsanitize=address,undefined)
 endif()
