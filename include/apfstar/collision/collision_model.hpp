@@ -117,7 +117,8 @@ class CollisionModel {
   /// computed distance would have come out below the limit.
   static constexpr double kPairSlack_m = 1e-9;
   /// From this many obstacles on, the pair loop computes each capsule's distances to them in one
-  /// vectorized call (collision_fcl_bench: slower below, up to 3x faster at 128).
+  /// vectorized call. collision_fcl_bench, portable build: slower at 8 obstacles, 1.2x faster at
+  /// 32 and 2.3x at 128 (16 itself not measured).
   static constexpr std::size_t kWideFrom = 16;
 
   /// "link 'forearm' and obstacle 2" / "links 'upper_arm' and 'wrist'".

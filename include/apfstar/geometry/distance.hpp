@@ -199,7 +199,7 @@ struct CapsuleAxis {
 /// axis2_m2[k] = axis.squared_distance_m2 of sphere first + k's centre, for k < count: one
 /// branch-free loop over the spheres, which vectorizes. Compiled for x86-64 and for AVX2 and
 /// chosen when the program loads, so a portable binary computes four spheres per instruction
-/// where the CPU can (collision_fcl_bench prints the gain for 8 to 128 spheres).
+/// where the CPU can. The pair loop calls it from CollisionModel::kWideFrom spheres on.
 void capsule_sphere_axis2_m2(const CapsuleAxis& axis, const SphereColumns& s, std::size_t first,
                              std::size_t count, double* axis2_m2) noexcept;
 
