@@ -117,7 +117,7 @@ double CollisionModel::clearance_m(const Joints& q) const {
   return clearance_m(q, g);
 }
 
-double CollisionModel::clearance_m(const Joints& q, LinkGeometry& scratch) const {
+[[gnu::flatten]] double CollisionModel::clearance_m(const Joints& q, LinkGeometry& scratch) const {
   geometry(q, scratch);
   double best = std::numeric_limits<double>::infinity();
   for_each_pair(scratch, [&](const PairIndex&) { return best; }, [&](const PairIndex&, double d) { best = std::min(best, d); });

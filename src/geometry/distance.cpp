@@ -1,20 +1,20 @@
 // The distance kernels are inline in the header (they run in the planner's innermost loop and
 // must inline into their callers). This translation unit compiles the header on its own, so a
 // missing include or a warning in it breaks the library build, not a distant caller; and it holds
-// the one kernel that is not inline, the batch over spheres, whose two builds (x86-64 and AVX2)
-// the loader chooses between. Sanitizer, clang (fuzz) and -march builds compile it once.
+// the one kernel that is not inline, the batch over spheres, built for x86-64 and for AVX2
+// (core/cpu_dispatch.hpp).
 #include "apfstar/geometry/distance.hpp"
 
 #include <type_traits>
+
+#include "apfstar/core/cpu_dispatch.hpp"
 
 namespace apfstar {
 
 static_assert(std::is_aggregate_v<SegmentClosestPoints>);
 static_assert(std::is_aggregate_v<SurfaceDistance>);
 
-#if defined(__x86_64__) && !defined(__AVX2__) && !defined(__clang__) && !defined(__SANITIZE_ADDRESS__)
-__attribute__((target_clones("avx2", "default")))
-#endif
+APFSTAR_CPU_CLONES
 void capsule_sphere_axis2_m2(const CapsuleAxis& axis, const SphereColumns& s, std::size_t first,
                              std::size_t count, double* __restrict axis2_m2) noexcept {
   const CapsuleAxis a = axis;  // a local copy, so the compiler keeps it in registers

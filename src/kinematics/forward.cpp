@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include "apfstar/core/cpu_dispatch.hpp"
 #include "apfstar/kinematics/fast_trig.hpp"
 
 namespace apfstar {
@@ -11,21 +12,24 @@ namespace {
 using Twist = ForwardKinematics::Twist;
 constexpr std::size_t kLanes = ForwardKinematics::kBatchWidth;
 
-/// The rotation columns x, y, z and the origin o of kLanes frames; component c of lane w is
-/// [c][w] (structure of arrays, so that each statement is one loop over the lanes).
+/// The rotation columns x, y, z and the origin o of L frames; component c of lane w is [c][w]
+/// (structure of arrays, so that each statement is one loop over the lanes). A local
+/// LaneFrames<1> lives in registers: the chain never reads back a frame it has stored.
+template <std::size_t L>
 struct LaneFrames {
-  double x[3][kLanes], y[3][kLanes], z[3][kLanes], o[3][kLanes];
+  double x[3][L], y[3][L], z[3][L], o[3][L];
 };
 
-/// One DH joint on every lane: frames() step by step, the twist chosen at compile time, so the
-/// lanes' loop has no branch and vectorizes. The same operations in the same order as frames().
-template <Twist T>
-inline void dh_step(const ForwardKinematics& fk, int i, const double* ct, const double* st, LaneFrames& f) {
+/// One DH joint on every lane: frame_i = frame_{i-1} * Rotz(theta) * Transz(d) * Transx(a) *
+/// Rotx(alpha), column by column, the twist chosen at compile time, so the lanes' loop has no
+/// branch and vectorizes.
+template <Twist T, std::size_t L>
+inline void dh_step(const ForwardKinematics& fk, int i, const double* ct, const double* st, LaneFrames<L>& f) {
   const double d = fk.d_m[i], a = fk.a_m[i], ca = fk.cos_alpha[i], sa = fk.sin_alpha[i];
   for (int c = 0; c < 3; ++c) {
-    for (std::size_t w = 0; w < kLanes; ++w) {
-      const double xr = ct[w] * f.x[c][w] + st[w] * f.y[c][w];
-      const double yr = ct[w] * f.y[c][w] - st[w] * f.x[c][w];
+    for (std::size_t w = 0; w < L; ++w) {
+      const double xr = ct[w] * f.x[c][w] + st[w] * f.y[c][w];  // x after Rotz(theta)
+      const double yr = ct[w] * f.y[c][w] - st[w] * f.x[c][w];  // y after Rotz(theta)
       f.o[c][w] = (f.o[c][w] + d * f.z[c][w]) + a * xr;
       if constexpr (T == Twist::kZero) {
         f.y[c][w] = yr;
@@ -45,17 +49,18 @@ inline void dh_step(const ForwardKinematics& fk, int i, const double* ct, const 
   }
 }
 
-/// kLanes configurations side by side, their sines and cosines through the vectorized sincos.
-template <Twist T1, Twist T2, Twist T3, Twist T4, Twist T5, Twist T6>
-void dh_flange_block(const ForwardKinematics& fk, const Joints* qs, Vec3* out) {
-  double theta[kDof][kLanes], st[kDof][kLanes], ct[kDof][kLanes];
+/// The chain of six joints on L configurations side by side, their sines and cosines through
+/// the vectorized sincos; after_joint(i, f) sees frame i + 1.
+template <Twist T1, Twist T2, Twist T3, Twist T4, Twist T5, Twist T6, std::size_t L, class AfterJoint>
+inline void dh_chain(const ForwardKinematics& fk, const Joints* qs, AfterJoint&& after_joint) {
+  double theta[kDof][L], st[kDof][L], ct[kDof][L];
   for (int i = 0; i < kDof; ++i) {
-    for (std::size_t w = 0; w < kLanes; ++w) theta[i][w] = qs[w][i] + fk.offset_rad[i];
+    for (std::size_t w = 0; w < L; ++w) theta[i][w] = qs[w][i] + fk.offset_rad[i];
   }
-  sincos_fast(&theta[0][0], &st[0][0], &ct[0][0], kDof * kLanes);
-  LaneFrames f;
+  sincos_fast(&theta[0][0], &st[0][0], &ct[0][0], kDof * L);
+  LaneFrames<L> f;  // the base frame: the identity
   for (int c = 0; c < 3; ++c) {
-    for (std::size_t w = 0; w < kLanes; ++w) {
+    for (std::size_t w = 0; w < L; ++w) {
       f.x[c][w] = c == 0 ? 1.0 : 0.0;
       f.y[c][w] = c == 1 ? 1.0 : 0.0;
       f.z[c][w] = c == 2 ? 1.0 : 0.0;
@@ -63,34 +68,71 @@ void dh_flange_block(const ForwardKinematics& fk, const Joints* qs, Vec3* out) {
     }
   }
   dh_step<T1>(fk, 0, ct[0], st[0], f);
+  after_joint(0, f);
   dh_step<T2>(fk, 1, ct[1], st[1], f);
+  after_joint(1, f);
   dh_step<T3>(fk, 2, ct[2], st[2], f);
+  after_joint(2, f);
   dh_step<T4>(fk, 3, ct[3], st[3], f);
+  after_joint(3, f);
   dh_step<T5>(fk, 4, ct[4], st[4], f);
+  after_joint(4, f);
   dh_step<T6>(fk, 5, ct[5], st[5], f);
-  for (std::size_t w = 0; w < kLanes; ++w) out[w] = Vec3(f.o[0][w], f.o[1][w], f.o[2][w]);
+  after_joint(5, f);
+}
+
+/// Flange positions of kLanes configurations.
+template <Twist T1, Twist T2, Twist T3, Twist T4, Twist T5, Twist T6>
+void dh_flange_block(const ForwardKinematics& fk, const Joints* qs, Vec3* out) {
+  dh_chain<T1, T2, T3, T4, T5, T6, kLanes>(fk, qs, [&](int i, const LaneFrames<kLanes>& f) {
+    if (i != kDof - 1) return;
+    for (std::size_t w = 0; w < kLanes; ++w) out[w] = Vec3(f.o[0][w], f.o[1][w], f.o[2][w]);
+  });
+}
+
+/// All frames of one configuration: the same chain on one lane, each frame stored once. Built
+/// for x86-64 and AVX2, and flattened so that the AVX2 build inlines the chain.
+template <Twist T1, Twist T2, Twist T3, Twist T4, Twist T5, Twist T6>
+APFSTAR_CPU_CLONES [[gnu::flatten]] void dh_frames(const ForwardKinematics& fk, const Joints& q, FrameSet& out) {
+  out[0].rotation.setIdentity();
+  out[0].origin_m.setZero();
+  dh_chain<T1, T2, T3, T4, T5, T6, 1>(fk, &q, [&](int i, const LaneFrames<1>& f) {
+    Frame& frame = out[i + 1];
+    for (int c = 0; c < 3; ++c) {
+      frame.rotation(c, 0) = f.x[c][0];
+      frame.rotation(c, 1) = f.y[c][0];
+      frame.rotation(c, 2) = f.z[c][0];
+      frame.origin_m[c] = f.o[c][0];
+    }
+  });
 }
 
 /// The twist patterns compiled (4^6 would be too much code): those of common industrial arms in
 /// standard DH. Any other robot runs the general formula on every joint, which gives the same
-/// values as frames()' shortcuts (1 * v + 0 * w = v) a little slower.
+/// values as the shortcuts (1 * v + 0 * w = v) a little slower.
 constexpr Twist kG = Twist::kGeneral, k0 = Twist::kZero, kP = Twist::kPlus90, kM = Twist::kMinus90;
 struct CompiledPattern {
   std::array<Twist, kDof> twists;
   ForwardKinematics::FlangeBlock block;
+  ForwardKinematics::FramesOne frames;
 };
+template <Twist T1, Twist T2, Twist T3, Twist T4, Twist T5, Twist T6>
+constexpr CompiledPattern compiled() {
+  return {{T1, T2, T3, T4, T5, T6}, &dh_flange_block<T1, T2, T3, T4, T5, T6>, &dh_frames<T1, T2, T3, T4, T5, T6>};
+}
 constexpr CompiledPattern kCompiledPatterns[] = {
-    {{kM, k0, kM, kP, kM, k0}, &dh_flange_block<kM, k0, kM, kP, kM, k0>},  // ABB IRB, KUKA
-    {{kP, k0, kP, kM, kP, k0}, &dh_flange_block<kP, k0, kP, kM, kP, k0>},  // the same, mirrored
-    {{kP, k0, kM, kP, kM, k0}, &dh_flange_block<kP, k0, kM, kP, kM, k0>},  // PUMA 560
-    {{kP, k0, k0, kP, kM, k0}, &dh_flange_block<kP, k0, k0, kP, kM, k0>},  // Universal Robots
+    compiled<kM, k0, kM, kP, kM, k0>(),  // ABB IRB, KUKA
+    compiled<kP, k0, kP, kM, kP, k0>(),  // the same, mirrored
+    compiled<kP, k0, kM, kP, kM, k0>(),  // PUMA 560
+    compiled<kP, k0, k0, kP, kM, k0>(),  // Universal Robots
 };
+constexpr CompiledPattern kGeneralPattern = compiled<kG, kG, kG, kG, kG, kG>();
 
-ForwardKinematics::FlangeBlock choose_flange_block(const std::array<Twist, kDof>& twists) {
+const CompiledPattern& choose_pattern(const std::array<Twist, kDof>& twists) {
   for (const CompiledPattern& p : kCompiledPatterns) {
-    if (p.twists == twists) return p.block;
+    if (p.twists == twists) return p;
   }
-  return &dh_flange_block<kG, kG, kG, kG, kG, kG>;
+  return kGeneralPattern;
 }
 
 }  // namespace
@@ -111,6 +153,7 @@ ForwardKinematics::ForwardKinematics(const Robot& robot) {
     axis_dir_[kDof - 1] = back * axis_[kDof - 1];
     return;
   }
+  std::array<Twist, kDof> twist{};
   for (int i = 0; i < kDof; ++i) {
     const DhJoint& j = robot.joints[i];
     d_m[i] = j.d_m;
@@ -121,16 +164,18 @@ ForwardKinematics::ForwardKinematics(const Robot& robot) {
     cos_alpha[i] = std::fabs(c) < 1e-15 ? 0.0 : c;
     sin_alpha[i] = std::fabs(s) < 1e-15 ? 0.0 : s;
     if (cos_alpha[i] == 1.0 && sin_alpha[i] == 0.0) {
-      twist_[i] = Twist::kZero;
+      twist[i] = Twist::kZero;
     } else if (cos_alpha[i] == 0.0 && sin_alpha[i] == 1.0) {
-      twist_[i] = Twist::kPlus90;
+      twist[i] = Twist::kPlus90;
     } else if (cos_alpha[i] == 0.0 && sin_alpha[i] == -1.0) {
-      twist_[i] = Twist::kMinus90;
+      twist[i] = Twist::kMinus90;
     } else {
-      twist_[i] = Twist::kGeneral;
+      twist[i] = Twist::kGeneral;
     }
   }
-  flange_block_ = choose_flange_block(twist_);
+  const CompiledPattern& pattern = choose_pattern(twist);
+  flange_block_ = pattern.block;
+  frames_one_ = pattern.frames;
 }
 
 void ForwardKinematics::frames(const Joints& q, FrameSet& out) const {
@@ -138,39 +183,7 @@ void ForwardKinematics::frames(const Joints& q, FrameSet& out) const {
     chain_frames(q, out);
     return;
   }
-  double theta[kDof], ct[kDof], st[kDof];
-  for (int i = 0; i < kDof; ++i) theta[i] = q[i] + offset_rad[i];
-  sincos_fast(theta, st, ct, kDof);
-  out[0].rotation.setIdentity();
-  out[0].origin_m.setZero();
-  // frame_i = frame_{i-1} * Rotz(theta) * Transz(d) * Transx(a) * Rotx(alpha), column by column.
-  for (int i = 0; i < kDof; ++i) {
-    const Mat3& r = out[i].rotation;
-    const Vec3 x = r.col(0), y = r.col(1), z = r.col(2);
-    const Vec3 xr = ct[i] * x + st[i] * y;   // x after Rotz(theta)
-    const Vec3 yr = ct[i] * y - st[i] * x;   // y after Rotz(theta)
-    Frame& f = out[i + 1];
-    f.rotation.col(0) = xr;
-    switch (twist_[i]) {
-      case Twist::kZero:
-        f.rotation.col(1) = yr;
-        f.rotation.col(2) = z;
-        break;
-      case Twist::kPlus90:
-        f.rotation.col(1) = z;
-        f.rotation.col(2) = -yr;
-        break;
-      case Twist::kMinus90:
-        f.rotation.col(1) = -z;
-        f.rotation.col(2) = yr;
-        break;
-      case Twist::kGeneral:
-        f.rotation.col(1) = cos_alpha[i] * yr + sin_alpha[i] * z;
-        f.rotation.col(2) = cos_alpha[i] * z - sin_alpha[i] * yr;
-        break;
-    }
-    f.origin_m = out[i].origin_m + d_m[i] * z + a_m[i] * xr;
-  }
+  frames_one_(*this, q, out);
 }
 
 void ForwardKinematics::chain_frames(const Joints& q, FrameSet& out) const {

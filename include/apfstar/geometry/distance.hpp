@@ -55,9 +55,12 @@ struct SurfaceDistance {
 
 namespace detail {
 
-/// Clamp to [0, 1]; NaN maps to 0 (every comparison with NaN is false).
+/// Clamp to [0, 1]; NaN maps to 0 (every comparison with NaN is false). Two selects, not
+/// nested ones: they compile to max and min without a branch, and where a closest point falls
+/// on a segment is random to the branch predictor.
 [[nodiscard]] inline double clamp01(double x) noexcept {
-  return x > 0.0 ? (x < 1.0 ? x : 1.0) : 0.0;
+  const double lo = x > 0.0 ? x : 0.0;
+  return lo < 1.0 ? lo : 1.0;
 }
 
 /// Parameter of the point of the segment origin + u d, u in [0, 1], closest to p.
@@ -187,8 +190,7 @@ struct CapsuleAxis {
   /// capsule_sphere_distance_m, so sqrt of it minus the radii is that value bit for bit.
   [[nodiscard]] double squared_distance_m2(double x, double y, double z) const noexcept {
     const double q = (((x - ax) * dx + (y - ay) * dy) + (z - az) * dz) / divisor;
-    const double lo = q > 0.0 ? q : 0.0;  // clamp01 as two selects (NaN maps to 0)
-    const double u = lo < 1.0 ? lo : 1.0;
+    const double u = detail::clamp01(q);
     const double ex = (ax + u * dx) - x, ey = (ay + u * dy) - y, ez = (az + u * dz) - z;
     return (ex * ex + ey * ey) + ez * ez;
   }

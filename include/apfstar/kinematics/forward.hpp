@@ -46,12 +46,14 @@ struct ForwardKinematics {
   static constexpr std::size_t kBatchWidth = 4;
   /// Flange positions of kBatchWidth configurations, compiled for one robot's twist pattern.
   using FlangeBlock = void (*)(const ForwardKinematics&, const Joints*, Vec3*);
+  /// frames() of one configuration, compiled for the same pattern.
+  using FramesOne = void (*)(const ForwardKinematics&, const Joints&, FrameSet&);
 
  private:
   void chain_frames(const Joints& q, FrameSet& out) const;
 
-  std::array<Twist, kDof> twist_{};
   FlangeBlock flange_block_ = nullptr;
+  FramesOne frames_one_ = nullptr;
 
   bool chain_ = false;
   std::array<Frame, kDof> origin_{};

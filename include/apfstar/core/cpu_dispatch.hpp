@@ -1,0 +1,11 @@
+// Hot kernels built twice, for plain x86-64 and for AVX2, the loader choosing one per CPU: the
+// portable release binary runs the wide instructions where they exist. Sanitizer builds, clang
+// (the fuzz build) and -march builds compile such a kernel once. Both builds give the same
+// values: -std=c++20 (not gnu++20) keeps the compiler from contracting a * b + c into an FMA.
+#pragma once
+
+#if defined(__x86_64__) && !defined(__AVX2__) && !defined(__clang__) && !defined(__SANITIZE_ADDRESS__)
+#define APFSTAR_CPU_CLONES __attribute__((target_clones("avx2", "default")))
+#else
+#define APFSTAR_CPU_CLONES
+#endif
