@@ -4,6 +4,7 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "apfstar/core/cpu_dispatch.hpp"
 #include "apfstar/geometry/distance.hpp"
 
 namespace apfstar {
@@ -117,7 +118,7 @@ double CollisionModel::clearance_m(const Joints& q) const {
   return clearance_m(q, g);
 }
 
-[[gnu::flatten]] double CollisionModel::clearance_m(const Joints& q, LinkGeometry& scratch) const {
+APFSTAR_CPU_CLONES [[gnu::flatten]] double CollisionModel::clearance_m(const Joints& q, LinkGeometry& scratch) const {
   geometry(q, scratch);
   double best = std::numeric_limits<double>::infinity();
   for_each_pair(scratch, [&](const PairIndex&) { return best; }, [&](const PairIndex&, double d) { best = std::min(best, d); });

@@ -178,14 +178,6 @@ ForwardKinematics::ForwardKinematics(const Robot& robot) {
   frames_one_ = pattern.frames;
 }
 
-void ForwardKinematics::frames(const Joints& q, FrameSet& out) const {
-  if (chain_) {
-    chain_frames(q, out);
-    return;
-  }
-  frames_one_(*this, q, out);
-}
-
 void ForwardKinematics::chain_frames(const Joints& q, FrameSet& out) const {
   out[0].rotation.setIdentity();
   out[0].origin_m.setZero();

@@ -105,12 +105,14 @@ class CollisionModel {
   [[nodiscard]] double clearance_m(const Joints& q, LinkGeometry& scratch) const;
   [[nodiscard]] bool in_collision(const Joints& q) const { return !(clearance_m(q) > 0.0); }
 
-  /// The one loop over every link-obstacle pair (Eq. 5), then every self pair (Eq. 6), that the
+  /// The one loop over every self pair (Eq. 6), then every link-obstacle pair (Eq. 5), that the
   /// clearance, the closest pair, the certified motion check and the repulsive potential share.
   /// visit(pair, distance_m) is called for each pair that may lie closer than limit(pair): a pair
-  /// whose squared axis distance (link-obstacle) or bounding spheres (self) alone prove it at
-  /// least kPairSlack_m beyond the limit is skipped, so a caller must ignore distances >= its
-  /// limit itself. limit() may tighten as visits go on.
+  /// whose bounding spheres, or (link-obstacle) squared axis distance, alone prove it at least
+  /// kPairSlack_m beyond the limit is skipped, so a caller must ignore distances >= its limit
+  /// itself. limit() may tighten as visits go on. The self pairs come first because a folded arm
+  /// is often closer to itself than to anything else, and a tight limit early lets the bounding
+  /// spheres reject most obstacle pairs before their division.
   template <class Limit, class Visit>
   void for_each_pair(const LinkGeometry& g, Limit&& limit, Visit&& visit) const;
   /// Rounding in the exact distances is far below this, so a skipped pair is never one whose
@@ -173,6 +175,13 @@ void CollisionModel::wide_obstacle_pairs(const LinkGeometry& g, Limit& limit, Vi
 
 template <class Limit, class Visit>
 void CollisionModel::for_each_pair(const LinkGeometry& g, Limit&& limit, Visit&& visit) const {
+  for (std::size_t k = 0; k < self_pairs_.size(); ++k) {
+    const int i = self_pairs_[k][0], j = self_pairs_[k][1];
+    const PairIndex pair{ClosestPair::Kind::kSelf, i, j, static_cast<int>(k)};
+    const double centres2 = (g.bounds[i].centre_m - g.bounds[j].centre_m).squaredNorm();
+    if (detail::beyond_limit(centres2, g.bounds[i].reach_m + g.bounds[j].reach_m, limit(pair))) continue;
+    visit(pair, capsule_capsule_distance_m(g.capsules[i], g.capsules[j]));
+  }
   if (obstacles_.size() >= kWideFrom) {
     wide_obstacle_pairs(g, limit, visit);
   } else {
@@ -182,21 +191,16 @@ void CollisionModel::for_each_pair(const LinkGeometry& g, Limit&& limit, Visit&&
       for (std::size_t o = 0; o < obstacles_.size(); ++o) {
         const Sphere& s = obstacles_[o];
         const PairIndex pair{ClosestPair::Kind::kObstacle, i, static_cast<int>(o), -1};
+        const double lim = limit(pair);
+        if (detail::beyond_limit((b.centre_m - s.center_m).squaredNorm(), b.reach_m + s.radius_m, lim)) continue;
         // capsule_sphere_distance_m with the capsule's axis precomputed: the same value.
         const double u = detail::closest_parameter(c.a_m, b.axis_m, b.length2_m2, s.center_m);
         const double axis2 = ((c.a_m + u * b.axis_m) - s.center_m).squaredNorm();
         const double radii = c.radius_m + s.radius_m;
-        if (detail::beyond_limit(axis2, radii, limit(pair))) continue;
+        if (detail::beyond_limit(axis2, radii, lim)) continue;
         visit(pair, std::sqrt(axis2) - c.radius_m - s.radius_m);
       }
     }
-  }
-  for (std::size_t k = 0; k < self_pairs_.size(); ++k) {
-    const int i = self_pairs_[k][0], j = self_pairs_[k][1];
-    const PairIndex pair{ClosestPair::Kind::kSelf, i, j, static_cast<int>(k)};
-    const double centres2 = (g.bounds[i].centre_m - g.bounds[j].centre_m).squaredNorm();
-    if (detail::beyond_limit(centres2, g.bounds[i].reach_m + g.bounds[j].reach_m, limit(pair))) continue;
-    visit(pair, capsule_capsule_distance_m(g.capsules[i], g.capsules[j]));
   }
 }
 

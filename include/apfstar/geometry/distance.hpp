@@ -106,7 +106,9 @@ inline void segment_segment_parameters(const Vec3& a0, const Vec3& d1, const Vec
   // clamped, which maps inf and NaN into [0, 1] as the division's huge quotients would be).
   constexpr double kSmallestNormal = std::numeric_limits<double>::min();
   const double inv_e = e >= kSmallestNormal ? 1.0 / e : 0.0, inv_a = a > 0.0 ? 1.0 / a : 0.0;
-  const double tn = (r + s * d1).dot(d2);  // (a0 + s d1 - b0) . d2
+  // (a0 + s d1 - b0) . d2 as r . d2 + s (d1 . d2): both dot products are ready before s is, so
+  // t follows s by one multiply-add instead of a vector and a dot product.
+  const double tn = r.dot(d2) + s * d1.dot(d2);
   t = inv_e > 0.0 ? tn * inv_e : (e > 0.0 ? tn / e : 0.0);
   if (t < 0.0) {
     t = 0.0;

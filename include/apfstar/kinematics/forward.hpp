@@ -23,8 +23,15 @@ struct JointAxis {
 struct ForwardKinematics {
   explicit ForwardKinematics(const Robot& robot);
 
-  /// All seven frames; allocates nothing.
-  void frames(const Joints& q, FrameSet& out) const;
+  /// All seven frames; allocates nothing. Inline: the collision check calls it per
+  /// configuration, and this saves a call before the one to the compiled chain.
+  void frames(const Joints& q, FrameSet& out) const {
+    if (chain_) {
+      chain_frames(q, out);
+    } else {
+      frames_one_(*this, q, out);
+    }
+  }
   [[nodiscard]] FrameSet frames(const Joints& q) const;
   /// The flange pose (frame 6).
   [[nodiscard]] Frame flange(const Joints& q) const;
