@@ -118,6 +118,8 @@ double CollisionModel::clearance_m(const Joints& q) const {
   return clearance_m(q, g);
 }
 
+// The planners' validity check: flattened, so that the placement and the pair loop inline and the
+// minimum stays in a register, and built for x86-64 and AVX2 (core/cpu_dispatch.hpp).
 APFSTAR_CPU_CLONES [[gnu::flatten]] double CollisionModel::clearance_m(const Joints& q, LinkGeometry& scratch) const {
   geometry(q, scratch);
   double best = std::numeric_limits<double>::infinity();

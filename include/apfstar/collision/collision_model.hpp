@@ -119,8 +119,11 @@ class CollisionModel {
   /// computed distance would have come out below the limit.
   static constexpr double kPairSlack_m = 1e-9;
   /// From this many obstacles on, the pair loop computes each capsule's distances to them in one
-  /// vectorized call. collision_fcl_bench, portable build: slower at 8 obstacles, 1.2x faster at
-  /// 32 and 2.3x at 128 (16 itself not measured).
+  /// vectorized call, without the bounding-sphere test. Measured on 32 and 128 spheres crowding
+  /// the arm (portable build): under a fixed 0.3 m limit, as the repulsive potential's influence
+  /// distance, the vectorized pass is 1.7x faster at 32 and 3.6x at 128; for the clearance, whose
+  /// limit tightens as it goes, the pair-by-pair loop would be 1.1-1.2x faster. Kept for the
+  /// fixed limits, whose loss is the larger.
   static constexpr std::size_t kWideFrom = 16;
 
   /// "link 'forearm' and obstacle 2" / "links 'upper_arm' and 'wrist'".
