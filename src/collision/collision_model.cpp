@@ -84,7 +84,7 @@ void CollisionModel::geometry(const Joints& q, LinkGeometry& out) const {
 
 ClosestPair CollisionModel::closest(const LinkGeometry& g) const {
   ClosestPair best;
-  for_each_pair(
+  for_each_pair<PairLimit::kTightening>(
       g, [&](const PairIndex&) { return best.distance_m; },
       [&](const PairIndex& pair, double d) {
         if (d < best.distance_m) {
@@ -123,7 +123,8 @@ double CollisionModel::clearance_m(const Joints& q) const {
 APFSTAR_CPU_CLONES [[gnu::flatten]] double CollisionModel::clearance_m(const Joints& q, LinkGeometry& scratch) const {
   geometry(q, scratch);
   double best = std::numeric_limits<double>::infinity();
-  for_each_pair(scratch, [&](const PairIndex&) { return best; }, [&](const PairIndex&, double d) { best = std::min(best, d); });
+  for_each_pair<PairLimit::kTightening>(scratch, [&](const PairIndex&) { return best; },
+                                        [&](const PairIndex&, double d) { best = std::min(best, d); });
   return best;
 }
 

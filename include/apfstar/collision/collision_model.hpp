@@ -57,6 +57,10 @@ struct ClosestPair {
   Vec3 on_other_m = Vec3::Zero();    ///< sphere centre or the other capsule's axis point
 };
 
+/// How a caller's limit in CollisionModel::for_each_pair behaves, which decides how the loop runs
+/// from CollisionModel::kWideFrom obstacles on.
+enum class PairLimit { kFixed, kTightening };
+
 /// One pair of Eqs. (5)-(6) as CollisionModel::for_each_pair reports it.
 struct PairIndex {
   ClosestPair::Kind kind = ClosestPair::Kind::kNone;
@@ -113,17 +117,18 @@ class CollisionModel {
   /// itself. limit() may tighten as visits go on. The self pairs come first because a folded arm
   /// is often closer to itself than to anything else, and a tight limit early lets the bounding
   /// spheres reject most obstacle pairs before their division.
-  template <class Limit, class Visit>
+  /// kLimit = PairLimit::kTightening says the limit falls to the smallest distance seen (the
+  /// clearance, the closest pair): then the bounding-sphere test is kept at every obstacle count.
+  template <PairLimit kLimit = PairLimit::kFixed, class Limit, class Visit>
   void for_each_pair(const LinkGeometry& g, Limit&& limit, Visit&& visit) const;
   /// Rounding in the exact distances is far below this, so a skipped pair is never one whose
   /// computed distance would have come out below the limit.
   static constexpr double kPairSlack_m = 1e-9;
-  /// From this many obstacles on, the pair loop computes each capsule's distances to them in one
-  /// vectorized call, without the bounding-sphere test. Measured on 32 and 128 spheres crowding
-  /// the arm (portable build): under a fixed 0.3 m limit, as the repulsive potential's influence
-  /// distance, the vectorized pass is 1.7x faster at 32 and 3.6x at 128; for the clearance, whose
-  /// limit tightens as it goes, the pair-by-pair loop would be 1.1-1.2x faster. Kept for the
-  /// fixed limits, whose loss is the larger.
+  /// From this many obstacles on, a fixed limit's pair loop computes each capsule's distances to
+  /// them in one vectorized call, without the bounding-sphere test. Measured on 32 and 128 spheres
+  /// crowding the arm (portable build): under a fixed 0.3 m limit, as the repulsive potential's
+  /// influence distance, 1.7x faster at 32 and 3.6x at 128 than the pair-by-pair loop; for the
+  /// clearance, whose limit tightens, 1.1-1.2x slower, so a tightening limit never takes it.
   static constexpr std::size_t kWideFrom = 16;
 
   /// "link 'forearm' and obstacle 2" / "links 'upper_arm' and 'wrist'".
@@ -176,7 +181,7 @@ void CollisionModel::wide_obstacle_pairs(const LinkGeometry& g, Limit& limit, Vi
   }
 }
 
-template <class Limit, class Visit>
+template <PairLimit kLimit, class Limit, class Visit>
 void CollisionModel::for_each_pair(const LinkGeometry& g, Limit&& limit, Visit&& visit) const {
   for (std::size_t k = 0; k < self_pairs_.size(); ++k) {
     const int i = self_pairs_[k][0], j = self_pairs_[k][1];
@@ -185,7 +190,7 @@ void CollisionModel::for_each_pair(const LinkGeometry& g, Limit&& limit, Visit&&
     if (detail::beyond_limit(centres2, g.bounds[i].reach_m + g.bounds[j].reach_m, limit(pair))) continue;
     visit(pair, capsule_capsule_distance_m(g.capsules[i], g.capsules[j]));
   }
-  if (obstacles_.size() >= kWideFrom) {
+  if (kLimit == PairLimit::kFixed && obstacles_.size() >= kWideFrom) {
     wide_obstacle_pairs(g, limit, visit);
   } else {
     for (const int i : obstacle_capsules_) {
