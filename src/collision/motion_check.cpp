@@ -49,12 +49,13 @@ SegmentCheck check_segment(const CollisionModel& model, const Joints& a, const J
       const auto k = static_cast<std::size_t>(p.self_pair);
       return k < n_pairs ? pair_rate[k] : capsule_rate[p.capsule] + capsule_rate[p.other];
     };
-    // A pair matters while it can lower `here`, shorten the step or touch.
+    // A pair matters while it can lower `here`, shorten the step or touch: a limit that falls
+    // as the visits go (PairLimit::kTightening).
     const auto limit = [&](const PairIndex& p) {
       const double r = rate(p);
       return std::max({here, floor_m, r > 0 ? settings.margin_m + dt * r : here});
     };
-    model.for_each_pair(g, limit, [&](const PairIndex& p, double d) {
+    model.for_each_pair<PairLimit::kTightening>(g, limit, [&](const PairIndex& p, double d) {
       here = std::min(here, d);
       if (d <= floor_m) contact = true;
       const double r = rate(p);

@@ -117,8 +117,9 @@ class CollisionModel {
   /// itself. limit() may tighten as visits go on. The self pairs come first because a folded arm
   /// is often closer to itself than to anything else, and a tight limit early lets the bounding
   /// spheres reject most obstacle pairs before their division.
-  /// kLimit = PairLimit::kTightening says the limit falls to the smallest distance seen (the
-  /// clearance, the closest pair): then the bounding-sphere test is kept at every obstacle count.
+  /// kLimit = PairLimit::kTightening says the limit falls as the visits go (the clearance, the
+  /// closest pair, the certified motion check): then the bounding-sphere test is kept at every
+  /// obstacle count.
   template <PairLimit kLimit = PairLimit::kFixed, class Limit, class Visit>
   void for_each_pair(const LinkGeometry& g, Limit&& limit, Visit&& visit) const;
   /// Rounding in the exact distances is far below this, so a skipped pair is never one whose
