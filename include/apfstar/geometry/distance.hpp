@@ -56,9 +56,9 @@ struct SurfaceDistance {
 
 namespace detail {
 
-/// Clamp to [0, 1]; NaN maps to 0 (every comparison with NaN is false). Two selects, not
-/// nested ones: they compile to max and min without a branch, and where a closest point falls
-/// on a segment is random to the branch predictor.
+/// Clamp to [0, 1]; NaN maps to 0 (every comparison with NaN is false). Two selects rather
+/// than nested ones: the same values, in the form that lets the batch kernel's loop over
+/// spheres (capsule_sphere_axis2_m2) vectorize.
 [[nodiscard]] inline double clamp01(double x) noexcept {
   const double lo = x > 0.0 ? x : 0.0;
   return lo < 1.0 ? lo : 1.0;
