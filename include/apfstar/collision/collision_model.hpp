@@ -126,10 +126,11 @@ class CollisionModel {
   /// computed distance would have come out below the limit.
   static constexpr double kPairSlack_m = 1e-9;
   /// From this many obstacles on, a fixed limit's pair loop computes each capsule's distances to
-  /// them in one vectorized call, without the bounding-sphere test. Measured on 32 and 128 spheres
-  /// crowding the arm (portable build): under a fixed 0.3 m limit, as the repulsive potential's
-  /// influence distance, 1.7x faster at 32 and 3.6x at 128 than the pair-by-pair loop; for the
-  /// clearance, whose limit tightens, 1.1-1.2x slower, so a tightening limit never takes it.
+  /// them in one vectorized call, without the bounding-sphere test. collision_fcl_bench compares
+  /// the two passes among spheres crowding the arm (one run, portable build): under a fixed 0.3 m
+  /// limit, as the repulsive potential's influence distance, the vectorized one is 1.3x faster at
+  /// 32 spheres and 3.9x at 128; under a tightening limit it is 1.2x slower, so a tightening limit
+  /// never takes it.
   static constexpr std::size_t kWideFrom = 16;
 
   /// "link 'forearm' and obstacle 2" / "links 'upper_arm' and 'wrist'".

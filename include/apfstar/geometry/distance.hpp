@@ -31,7 +31,6 @@
 #pragma once
 
 #include <cmath>
-#include <limits>
 
 #include "apfstar/core/types.hpp"
 #include "apfstar/geometry/shapes.hpp"
@@ -100,22 +99,14 @@ inline void segment_segment_parameters(const Vec3& a0, const Vec3& d1, const Vec
   } else {
     s = closest_parameter(a0, d1, a, b0);  // second segment is a point
   }
-  // The reciprocals of the squared lengths are ready long before the projections they scale,
-  // so their divisions run beside the line-line solve instead of after it. A subnormal length
-  // would make 1 / e infinite and 0 * inf NaN: there t keeps the division (the s below are
-  // clamped, which maps inf and NaN into [0, 1] as the division's huge quotients would be).
-  constexpr double kSmallestNormal = std::numeric_limits<double>::min();
-  const double inv_e = e >= kSmallestNormal ? 1.0 / e : 0.0, inv_a = a > 0.0 ? 1.0 / a : 0.0;
-  // (a0 + s d1 - b0) . d2 as r . d2 + s (d1 . d2): both dot products are ready before s is, so
-  // t follows s by one multiply-add instead of a vector and a dot product.
-  const double tn = r.dot(d2) + s * d1.dot(d2);
-  t = inv_e > 0.0 ? tn * inv_e : (e > 0.0 ? tn / e : 0.0);
+  const double tn = (r + s * d1).dot(d2);  // (a0 + s d1 - b0) . d2
+  t = e > 0.0 ? tn / e : 0.0;
   if (t < 0.0) {
     t = 0.0;
-    s = clamp01((b0 - a0).dot(d1) * inv_a);
+    s = closest_parameter(a0, d1, a, b0);
   } else if (t > 1.0) {
     t = 1.0;
-    s = clamp01((b1 - a0).dot(d1) * inv_a);
+    s = closest_parameter(a0, d1, a, b1);
   }
 }
 

@@ -27,8 +27,8 @@ inline void sincos_reduced(double x, double& s, double& c) {
   // fdlibm __kernel_sin / __kernel_cos coefficients on [-pi/4, pi/4], the polynomials in z
   // evaluated by Estrin's scheme (pairs, then z^2 and z^4): three dependent multiply-adds
   // instead of Horner's six, at the head of forward kinematics' critical path. The polynomials
-  // are small corrections (|z sp| <= 0.11), so the order of their rounding does not show in the
-  // result: over 2e7 random angles in [-7, 7] the worst error stays 1 ulp, as with Horner's.
+  // are small corrections (|z sp| <= 0.11), so the order of their rounding stays far below the
+  // result's last bit (FastTrig.WithinTwoUlpOfTheStandardLibrary holds as it did for Horner's).
   const double z2 = z * z, z4 = z2 * z2;
   const double sp = ((-1.66666666666666324348e-01 + z * 8.33333333332248946124e-03) +
                      z2 * (-1.98412698298579493134e-04 + z * 2.75573137070700676789e-06)) +
