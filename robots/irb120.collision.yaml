@@ -3,6 +3,5 @@
 # column come from the URDF's <collision> cylinders.
 # Accelerations: docs/paper-notes.md ("Joint acceleration limits"), as robots/irb120.yaml.
 max_acceleration_deg_s2: [1000, 1000, 1000, 1500, 1500, 2000]
-# Eq. (6): of the three capsules, only upper arm and wrist are not directly joined.
-self_collision:
-  - [upper_arm, wrist]
+# Eq. (6): no self_collision list, so every pair of bodies that is neither rigid nor joined is
+# checked, as for robots/irb120.yaml.

@@ -14,8 +14,7 @@ capsules:
   - {name: upper_arm, frame: 2, from: [-0.27, 0, 0], to: [0, 0, 0],     radius: 0.065}
   - {name: forearm,   frame: 3, from: [0, 0, 0],     to: [0, 0, 0.302], radius: 0.055}
   - {name: wrist,     frame: 6, from: [0, 0, -0.072], to: [0, 0, 0],    radius: 0.045}
-# Eq. (6): pairs of capsules not directly joined.
-self_collision:
-  - [upper_arm, wrist]
+# Eq. (6): no self_collision list, so every pair of bodies (base column, capsules, tool) that is
+# neither rigid nor joined is checked (docs/file-formats.md, "Self-collision").
 # Fixed column from the floor to the shoulder axis; obstacles may not intersect it.
 base_column: {from: [0, 0, 0], to: [0, 0, 0.29], radius: 0.09}

@@ -9,7 +9,7 @@ function(apfstar_test_settings target)
   target_include_directories(${target} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   target_compile_definitions(${target} PRIVATE
     APFSTAR_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
-    APFSTAR_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/../shared/examples"
+    APFSTAR_EXAMPLES_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data/examples"
     APFSTAR_BINARY="$<TARGET_FILE:apfstar>")
 endfunction()
 add_library(apfstar_test_pch OBJECT ${CMAKE_CURRENT_SOURCE_DIR}/test_pch.cpp)

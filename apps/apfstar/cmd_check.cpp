@@ -1,12 +1,14 @@
 // apfstar check: one configuration's clearance, or a whole path certified segment by segment.
 #include <iostream>
 #include <memory>
+#include <optional>
 #include <nlohmann/json.hpp>
 
 #include "apfstar/collision/motion_check.hpp"
 #include "apfstar/core/error.hpp"
 #include "apfstar/io/report_file.hpp"
 #include "apfstar/io/scenario_file.hpp"
+#include "apfstar/planning/path_verdict.hpp"
 #include "cli.hpp"
 #include "json_out.hpp"
 
@@ -42,7 +44,7 @@ int run(const Options& o) {
   if (o.joints_deg.empty() == o.path.empty()) {
     throw InputError("check: give exactly one of --joints-deg or --path");
   }
-  const Scenario s = load_scenario(o.scenario);
+  const Scenario s = load_scenario_or_report(o.scenario);
   const CollisionModel model(s.robot, s.obstacles, s.tool);
   if (!o.joints_deg.empty()) {
     const Joints q = parse_joints_deg(o.joints_deg, "--joints-deg");
@@ -62,15 +64,26 @@ int run(const Options& o) {
     return collision ? kExitNoPath : kExitDone;
   }
   const std::vector<Joints> path = read_path_file(o.path);
-  for (std::size_t k = 0; k < path.size(); ++k) {
-    require_within_limits(s.robot, path[k], o.path + ": waypoint " + std::to_string(k));
+  // Judged as view and export judge it (planning/path_verdict.hpp); a collision is check's answer
+  // (exit 1), the rest is bad input. Start and goal are reported where the scenario resolves.
+  std::optional<Problem> problem;
+  try {
+    problem = resolve_problem(s);
+  } catch (const InputError&) {
   }
-  const PathCheck c = check_path(model, path);
+  const PathVerdict verdict = problem ? judge_path(*problem, path) : judge_path(model, path);
+  require_path(verdict, model, o.path, PathUse::kCheck);
+  const PathCheck& c = verdict.segments;
   if (o.json) {
     nlohmann::json out;
     out["collision_free"] = c.collision_free;
     out["waypoints"] = path.size();
     out["min_clearance_m"] = std::isfinite(c.min_clearance_m) ? nlohmann::json(c.min_clearance_m) : nlohmann::json();
+    if (verdict.against_problem) {
+      out["starts_at_start"] = verdict.starts_at_start;
+      out["reaches_goal"] = verdict.reaches_goal;
+      out["target_error_m"] = verdict.target_error_m;
+    }
     if (!c.collision_free) {
       nlohmann::json seg;
       seg["index"] = c.first_colliding_segment;
@@ -101,7 +114,7 @@ void add_check(CLI::App& app, Action& action) {
   CLI::App* sub = app.add_subcommand(
       "check", "Collision check of one configuration, or certify every segment of a path "
                "(exit 0 free, 1 collision, 2 bad input)");
-  sub->add_option("scenario", o->scenario, "Scenario file (its robot, obstacles and tool are used)")
+  sub->add_option("scenario", o->scenario, "Scenario file (its robot, obstacles and tool are used), or a report.json (the scenario it carries)")
       ->required();
   sub->add_option("--joints-deg", o->joints_deg, "One configuration A,B,C,D,E,F in degrees");
   sub->add_option("--path", o->path, "A path.csv or report.json to certify segment by segment");

@@ -10,7 +10,9 @@
 #include "apfstar/core/error.hpp"
 #include "apfstar/io/atomic_file.hpp"
 #include "apfstar/io/export.hpp"
+#include "apfstar/io/report_file.hpp"
 #include "apfstar/io/scenario_file.hpp"
+#include "apfstar/planning/path_verdict.hpp"
 #include "cli.hpp"
 
 namespace apfstar::cli {
@@ -25,15 +27,6 @@ struct Options {
   std::optional<std::string> rate_hz;
   std::string zone = "auto";
 };
-
-/// The scenario named in the report: as written (relative to the current folder), else relative
-/// to the report's folder.
-std::string scenario_of(const std::string& report_file, const std::string& named) {
-  namespace fs = std::filesystem;
-  if (named.empty() || fs::path(named).is_absolute() || fs::exists(named)) return named;
-  const fs::path beside = fs::path(report_file).parent_path() / named;
-  return fs::exists(beside) ? beside.string() : named;
-}
 
 int run(const Options& o) {
   const auto format = parse_export_format(o.format);
@@ -55,23 +48,13 @@ int run(const Options& o) {
   if (o.speed) report.timing.speed_scale = limits.speed_scale;
   if (o.rate_hz) report.timing.sample_rate_hz = limits.sample_rate_hz;
 
-  const std::string scenario_file =
-      o.scenario.empty() ? scenario_of(o.report, report.scenario) : o.scenario;
-  Scenario scenario;
-  try {
-    scenario = load_scenario(scenario_file);
-  } catch (const InputError& e) {
-    throw InputError(
-        std::string(e.what()) +
-        (o.scenario.empty() ? " (the report's scenario; give it with --scenario)" : ""));
-  }
-  const CollisionModel model(scenario.robot, scenario.obstacles, scenario.tool);
-  const PathCheck check = check_path(model, report.path);
-  if (!check.collision_free) {
-    throw InputError(o.report + ": its path is not collision-free in " + scenario_file +
-                     " (segment " + std::to_string(check.first_colliding_segment) +
-                     "): not the scenario it was planned in?");
-  }
+  // The report's own scenario (embedded), or the one given; the path must be one a successful
+  // plan of it could have returned, or nothing is exported.
+  const Scenario scenario =
+      o.scenario.empty() ? scenario_of_report(report.document, o.report) : load_scenario(o.scenario);
+  const Problem problem = resolve_problem(scenario);
+  const CollisionModel& model = *problem.model;
+  require_path(judge_path(problem, report.path), model, o.report, PathUse::kExport);
   ExportSource source;
   source.model = &model;
   source.path = report.path;
@@ -115,7 +98,7 @@ void add_export(CLI::App& app, Action& action) {
                   "report)");
   sub->add_option(
       "--scenario", o->scenario,
-      "The scenario the report was planned in (default: the report's, as written or beside it)");
+      "The scenario the report was planned in (default: the one embedded in the report)");
   sub->add_option("--speed", o->speed, "Speed scale in (0, 1] (default: the report's)");
   sub->add_option("--rate-hz", o->rate_hz, "Trajectory samples per second (default: the report's)");
   sub->add_option(

@@ -77,16 +77,22 @@ int run(const Options& o) {
       o.exports.empty() ? std::vector<ExportFormat>{} : parse_export_formats(o.exports, "--export");
   Scenario scenario = load_scenario(o.scenario);
   PlannerSettings& ps = scenario.planner;
-  if (!o.planner.empty()) apply_planner_setting(ps, "name", o.planner, "--planner");
-  if (o.seed) apply_planner_setting(ps, "seed", std::to_string(*o.seed), "--seed");
-  if (o.max_iterations) apply_planner_setting(ps, "max_iterations", std::to_string(*o.max_iterations), "--max-iterations");
-  if (o.time_limit_s) apply_planner_setting(ps, "time_limit_s", std::to_string(*o.time_limit_s), "--time-limit-s");
-  if (o.speed) apply_planner_setting(ps, "speed_scale", *o.speed, "--speed");
-  if (o.rate_hz) apply_planner_setting(ps, "sample_rate_hz", *o.rate_hz, "--rate-hz");
+  // The command line's settings, kept in the report so that it reproduces this run's scenario.
+  std::vector<SettingOverride> overrides;
+  const auto apply = [&](const std::string& key, const std::string& value, const std::string& where) {
+    apply_planner_setting(ps, key, value, where);
+    overrides.push_back({key, value});
+  };
+  if (!o.planner.empty()) apply("name", o.planner, "--planner");
+  if (o.seed) apply("seed", std::to_string(*o.seed), "--seed");
+  if (o.max_iterations) apply("max_iterations", std::to_string(*o.max_iterations), "--max-iterations");
+  if (o.time_limit_s) apply("time_limit_s", std::to_string(*o.time_limit_s), "--time-limit-s");
+  if (o.speed) apply("speed_scale", *o.speed, "--speed");
+  if (o.rate_hz) apply("sample_rate_hz", *o.rate_hz, "--rate-hz");
   for (const std::string& kv : o.settings) {
     const auto eq = kv.find('=');
     if (eq == std::string::npos || eq == 0) throw InputError("--set: expected KEY=VALUE, got '" + kv + "'");
-    apply_planner_setting(ps, kv.substr(0, eq), kv.substr(eq + 1), "--set " + kv.substr(0, eq));
+    apply(kv.substr(0, eq), kv.substr(eq + 1), "--set " + kv.substr(0, eq));
   }
   const Problem problem = resolve_problem(scenario);
   const PlanResult result = plan(problem);
@@ -94,6 +100,7 @@ int run(const Options& o) {
   const FinalPath final = final_path(problem, result, raw_metrics, o.raw);
   const PathMetrics& metrics = final.metrics;
   nlohmann::json report = report_json(problem, result, raw_metrics, o.scenario, final);
+  add_scenario_sources(report, scenario, overrides);
   const bool success = report["success"].get<bool>();
   // The timed trajectory along the final path (docs/trajectories.md), for a path that reaches the goal.
   std::optional<TimedPath> timed;

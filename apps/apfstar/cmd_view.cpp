@@ -4,13 +4,16 @@
 #include <fstream>
 #include <iostream>
 #include <memory>
+#include <optional>
 #include <nlohmann/json.hpp>
 #include <sstream>
 
 #include "apfstar/core/error.hpp"
 #include "apfstar/io/atomic_file.hpp"
 #include "apfstar/io/path_figure.hpp"
+#include "apfstar/io/report_file.hpp"
 #include "apfstar/io/view_page.hpp"
+#include "apfstar/planning/path_verdict.hpp"
 #include "cli.hpp"
 
 namespace apfstar::cli {
@@ -45,29 +48,21 @@ std::string read_text(const std::string& file) {
   return s.str();
 }
 
-/// A report is a JSON object with a `path`; a path.csv starts with its header; else a scenario.
-Kind classify(const std::string& file) {
+/// A report is a JSON object with a `path` (returned parsed); a path.csv starts with its header;
+/// else a scenario.
+Kind classify(const std::string& file, nlohmann::json& report) {
   const std::string text = read_text(file);
   const auto first = text.find_first_not_of(" \t\r\n");
   if (first == std::string::npos) throw InputError(file + ": the file is empty");
   if (text.compare(first, 3, "q1,") == 0) return Kind::kPathCsv;
   if (text[first] == '{') {
-    const nlohmann::json j = nlohmann::json::parse(text, nullptr, /*allow_exceptions=*/false);
-    if (j.is_object() && j.contains("path")) return Kind::kReport;
+    nlohmann::json j = nlohmann::json::parse(text, nullptr, /*allow_exceptions=*/false);
+    if (j.is_object() && j.contains("path")) {
+      report = std::move(j);
+      return Kind::kReport;
+    }
   }
   return Kind::kScenario;
-}
-
-/// The report's `scenario` as a file: as written (relative to the current folder), else relative
-/// to the report's own folder.
-std::string scenario_of_report(const ViewPath& v) {
-  if (v.scenario.empty()) return {};
-  const fs::path p(v.scenario);
-  if (p.is_absolute() || fs::exists(p)) return p.string();
-  const fs::path beside = fs::path(v.source).parent_path() / p;
-  if (fs::exists(beside)) return beside.string();
-  throw InputError(v.source + ": scenario: '" + v.scenario +
-                   "' not found (neither from here nor beside the report); give --scenario FILE");
 }
 
 bool same_file(const std::string& a, const std::string& b) {
@@ -75,39 +70,86 @@ bool same_file(const std::string& a, const std::string& b) {
   return a == b || fs::equivalent(a, b, ec);
 }
 
+bool same_sources(const Scenario& a, const Scenario& b) {
+  if (a.sources.size() != b.sources.size()) return false;
+  for (std::size_t i = 0; i < a.sources.size(); ++i) {
+    if (a.sources[i].text != b.sources[i].text) return false;
+  }
+  return true;
+}
+
+/// Every path judged as `check` and `export` judge it (planning/path_verdict.hpp): refused when it
+/// leaves the limits, does not start at the start or is not collision-free; its outcome on the page
+/// is the measured one, whatever a report says of itself.
+void judge_paths(const Scenario& scenario, std::vector<ViewPath>& paths) {
+  std::optional<Problem> problem;
+  try {
+    problem = resolve_problem(scenario);
+  } catch (const InputError&) {
+    // The scene is still shown (with the reason on the page); paths are judged without a start
+    // and goal: limits and every segment.
+  }
+  const CollisionModel& model = problem ? *problem->model : CollisionModel(scenario.robot, scenario.obstacles, scenario.tool);
+  for (ViewPath& v : paths) {
+    const PathVerdict verdict = problem ? judge_path(*problem, v.path) : judge_path(model, v.path);
+    require_path(verdict, model, v.source, PathUse::kView);
+    v.success = verdict.planned_success();
+    v.min_clearance_m = std::isfinite(verdict.segments.min_clearance_m)
+                            ? std::optional<double>(verdict.segments.min_clearance_m)
+                            : std::nullopt;
+    if (v.success) {
+      v.status = "reached";
+    } else if (verdict.against_problem && (v.status.empty() || v.status == "reached")) {
+      char buf[96];
+      std::snprintf(buf, sizeof buf, "not reached (%.3g m from the goal)", verdict.target_error_m);
+      v.status = buf;
+    }
+  }
+}
+
 int run(const Options& o) {
+  std::optional<Scenario> scenario;
   std::string scenario_file = o.scenario;
+  if (!o.scenario.empty()) scenario = load_scenario(o.scenario);
   std::vector<ViewPath> paths;
+  std::vector<nlohmann::json> reports;  // parallel to paths (null for a path.csv)
   for (const std::string& in : o.inputs) {
-    const Kind k = classify(in);
+    nlohmann::json report;
+    const Kind k = classify(in, report);
     if (k == Kind::kScenario) {
       if (!scenario_file.empty() && !same_file(scenario_file, in)) {
         throw InputError(in + ": a second scenario (already " + scenario_file + "); give one scenario only");
       }
       scenario_file = in;
+      scenario = load_scenario(in);
     } else {
-      paths.push_back(read_view_path(in));
+      paths.push_back(k == Kind::kReport ? view_path_from_report(report, in) : read_view_path(in));
       if (k == Kind::kPathCsv) paths.back().label = fs::path(in).filename().string();
+      reports.push_back(std::move(report));
     }
   }
-  if (scenario_file.empty()) {
+  if (!scenario) {
+    // The reports' own scenario (embedded; older reports name a file): all must agree.
     std::string from;
-    for (const ViewPath& v : paths) {
-      const std::string s = scenario_of_report(v);
-      if (s.empty()) continue;
-      if (scenario_file.empty()) {
-        scenario_file = s;
-        from = v.source;
-      } else if (!same_file(scenario_file, s)) {
-        throw InputError("the reports name different scenarios: " + scenario_file + " (" + from + ") and " + s +
-                         " (" + v.source + "); choose one with --scenario FILE");
+    for (std::size_t i = 0; i < paths.size(); ++i) {
+      if (reports[i].is_null()) continue;
+      if (!reports[i].contains("scenario_sources") && !reports[i].contains("scenario")) continue;
+      Scenario s = scenario_of_report(reports[i], paths[i].source);
+      if (!scenario) {
+        scenario = std::move(s);
+        from = paths[i].source;
+      } else if (!same_sources(*scenario, s)) {
+        throw InputError("the reports were planned in different scenarios: " + from + " and " + paths[i].source +
+                         "; choose one with --scenario FILE");
       }
     }
-    if (scenario_file.empty()) {
+    if (!scenario) {
       throw InputError(paths.empty() ? "view: give a scenario or at least one report"
                                      : paths.front().source + ": names no scenario; give --scenario FILE");
     }
+    scenario_file = scenario->file;
   }
+  judge_paths(*scenario, paths);
   if (o.labels.size() > paths.size()) {
     throw InputError("--label: " + std::to_string(o.labels.size()) + " labels for " + std::to_string(paths.size()) +
                      " paths");
@@ -122,16 +164,15 @@ int run(const Options& o) {
                      : same > 1              ? paths[i].planner + " (" + paths[i].source + ")"
                                              : paths[i].planner;
   }
-  const Scenario scenario = load_scenario(scenario_file);
   ViewOptions vo;
   vo.title = o.title;
-  const std::string html = render_view_html(scenario, paths, vo);
+  const std::string html = render_view_html(*scenario, paths, vo);
   std::vector<std::string> figures;
   if (!o.figures.empty()) {
     PathFigureOptions fo;
     fo.title = o.title;
     fo.name = fs::path(o.out).stem().string();
-    figures = write_path_figures(o.figures, scenario, paths, fo);
+    figures = write_path_figures(o.figures, *scenario, paths, fo);
   }
   const fs::path parent = fs::path(o.out).parent_path();
   if (!parent.empty()) ensure_directory(parent.string());
@@ -154,7 +195,7 @@ void add_view(CLI::App& app, Action& action) {
   sub->add_option("inputs", o->inputs,
                   "report.json files (each names its scenario), path.csv files, and/or one scenario file")
       ->required();
-  sub->add_option("--scenario", o->scenario, "The scenario (default: the one the reports name)");
+  sub->add_option("--scenario", o->scenario, "The scenario (default: the one embedded in the reports)");
   sub->add_option("--out", o->out, "The HTML file to write")->capture_default_str();
   sub->add_option("--title", o->title, "Page title (default: the scenario's description)");
   sub->add_option("--label", o->labels, "Legend label of each report, in order (repeatable)");

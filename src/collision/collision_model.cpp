@@ -4,6 +4,7 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "apfstar/collision/self_pairs.hpp"
 #include "apfstar/core/cpu_dispatch.hpp"
 #include "apfstar/geometry/distance.hpp"
 
@@ -30,26 +31,37 @@ CollisionModel::CollisionModel(const Robot& robot, std::vector<Sphere> obstacles
   const int base = static_cast<int>(capsules_.size());
   capsules_.push_back({robot_.base_column, false, {}});
   for (int i = 0; i < base; ++i) obstacle_capsules_.push_back(i);
-  self_pairs_ = robot_.self_collision_pairs;
-  for (const auto& p : robot_.base_collision_capsules) self_pairs_.push_back({base, p});
-  if (tool && tool->length_m > 0.0 && tool->radius_m > 0.0) {
-    const int t = static_cast<int>(capsules_.size());
-    LinkCapsule tc{"tool", kDof, Vec3(0, 0, tool->offset_m), Vec3(0, 0, tool->offset_m + tool->length_m),
-                   tool->radius_m};
-    capsules_.push_back({tc, true, {}});
-    obstacle_capsules_.push_back(t);
-    // The tool inherits the self-collision partners of the capsules on the flange's frame.
-    const std::size_t n = self_pairs_.size();
-    for (std::size_t k = 0; k < n; ++k) {
-      for (int side = 0; side < 2; ++side) {
-        const int me = self_pairs_[k][side], other = self_pairs_[k][1 - side];
-        if (capsules_[me].link.frame == kDof && capsules_[me].moving) self_pairs_.push_back({other, t});
-      }
-    }
+  const bool has_tool = tool && tool->length_m > 0.0 && tool->radius_m > 0.0;
+  if (has_tool) {
+    obstacle_capsules_.push_back(static_cast<int>(capsules_.size()));
+    capsules_.push_back({LinkCapsule{"tool", kDof, Vec3(0, 0, tool->offset_m),
+                                     Vec3(0, 0, tool->offset_m + tool->length_m), tool->radius_m},
+                         true,
+                         {}});
   }
   if (static_cast<int>(capsules_.size()) > kMaxCapsules) {
     throw std::invalid_argument("a robot may have at most " + std::to_string(kMaxCapsules - 2) +
                                 " capsules");
+  }
+  if (!robot_.self_pairs_given) {
+    std::vector<RobotBody> bodies;
+    for (const ModelCapsule& c : capsules_) bodies.push_back({c.link, c.moving});
+    self_pairs_ = default_self_pairs(robot_, fk_, bodies);
+  } else {
+    self_pairs_ = robot_.self_collision_pairs;
+    for (const auto& p : robot_.base_collision_capsules) self_pairs_.push_back({base, p});
+    if (has_tool) {
+      // A given list: the tool inherits the self-collision partners of the capsules on the
+      // flange's frame.
+      const int t = static_cast<int>(capsules_.size()) - 1;
+      const std::size_t n = self_pairs_.size();
+      for (std::size_t k = 0; k < n; ++k) {
+        for (int side = 0; side < 2; ++side) {
+          const int me = self_pairs_[k][side], other = self_pairs_[k][1 - side];
+          if (capsules_[me].link.frame == kDof && capsules_[me].moving) self_pairs_.push_back({other, t});
+        }
+      }
+    }
   }
   for (ModelCapsule& c : capsules_) {
     c.reach_m = 0.5 * (c.link.end_m - c.link.start_m).norm() + c.link.radius_m;

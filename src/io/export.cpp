@@ -553,6 +553,7 @@ PlanReport read_plan_report(const std::string& file) {
   if (!j.contains("scenario") || !j["scenario"].is_string())
     throw InputError(file + ": scenario: missing");
   r.scenario = j["scenario"].get<std::string>();
+  r.document = std::move(j);
   return r;
 }
 

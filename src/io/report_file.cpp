@@ -2,9 +2,11 @@
 
 #include <charconv>
 #include <cmath>
+#include <filesystem>
 #include <span>
 
 #include "apfstar/core/error.hpp"
+#include "apfstar/io/scenario_file.hpp"
 #include "csv_table.hpp"
 #include "yaml_fields.hpp"
 
@@ -134,6 +136,75 @@ TimingSettings timing_settings_from_report(const nlohmann::json& report, const s
   s.blend_deviation_rad = number("blend_deviation_rad", 0.0, deg_to_rad(90.0));
   s.motion.margin_m = number("blend_clearance_m", 0.0, 1.0);
   return s;
+}
+
+void add_scenario_sources(nlohmann::json& report, const Scenario& scenario,
+                          const std::vector<SettingOverride>& overrides) {
+  nlohmann::json files = nlohmann::json::array();
+  for (const SourceFile& f : scenario.sources) files.push_back({{"file", f.file}, {"text", f.text}});
+  report["scenario_sources"] = std::move(files);
+  nlohmann::json settings = nlohmann::json::array();
+  for (const SettingOverride& o : overrides) settings.push_back({{"key", o.key}, {"value", o.value}});
+  report["scenario_settings"] = std::move(settings);
+}
+
+Scenario scenario_of_report(const nlohmann::json& report, const std::string& report_file) {
+  namespace fs = std::filesystem;
+  const auto text_at = [&](const nlohmann::json& j, const char* key, const std::string& where) {
+    if (!j.is_object() || !j.contains(key) || !j[key].is_string()) {
+      throw InputError(report_file + ": " + where + "." + key + ": expected a string");
+    }
+    return j[key].get<std::string>();
+  };
+  if (report.is_object() && report.contains("scenario_sources")) {
+    const nlohmann::json& files = report["scenario_sources"];
+    if (!files.is_array() || files.empty()) {
+      throw InputError(report_file + ": scenario_sources: expected a list of {file, text}");
+    }
+    std::vector<SourceFile> sources;
+    for (std::size_t i = 0; i < files.size(); ++i) {
+      const std::string where = "scenario_sources[" + std::to_string(i) + "]";
+      sources.push_back({text_at(files[i], "file", where), text_at(files[i], "text", where)});
+    }
+    Scenario s;
+    try {
+      s = parse_scenario_sources(sources);
+    } catch (const InputError& e) {
+      throw InputError(report_file + ": the embedded scenario: " + e.what());
+    }
+    if (report.contains("scenario_settings")) {
+      const nlohmann::json& settings = report["scenario_settings"];
+      if (!settings.is_array()) throw InputError(report_file + ": scenario_settings: expected a list of {key, value}");
+      for (std::size_t i = 0; i < settings.size(); ++i) {
+        const std::string where = "scenario_settings[" + std::to_string(i) + "]";
+        apply_planner_setting(s.planner, text_at(settings[i], "key", where), text_at(settings[i], "value", where),
+                              report_file + ": " + where);
+      }
+    }
+    return s;
+  }
+  // A report from before the embedded sources: the file it names.
+  const std::string named = text_at(report, "scenario", "(top level)");
+  std::string file = named;
+  if (!fs::path(named).is_absolute() && !fs::exists(named)) {
+    const fs::path beside = fs::path(report_file).parent_path() / named;
+    if (fs::exists(beside)) file = beside.string();
+  }
+  try {
+    return load_scenario(file);
+  } catch (const InputError& e) {
+    throw InputError(std::string(e.what()) + " (the report's scenario; give it with --scenario)");
+  }
+}
+
+Scenario load_scenario_or_report(const std::string& file) {
+  const std::string text = io::read_text_file(file);
+  const auto first = text.find_first_not_of(" \t\r\n");
+  if (first != std::string::npos && text[first] == '{') {
+    const nlohmann::json j = nlohmann::json::parse(text, nullptr, /*allow_exceptions=*/false);
+    if (j.is_object() && j.contains("path")) return scenario_of_report(j, file);
+  }
+  return parse_scenario_text(text, file);
 }
 
 std::string path_csv(const std::vector<Joints>& path) {

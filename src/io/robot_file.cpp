@@ -118,6 +118,7 @@ LinkCapsule read_base_column(const Field& f) {
 LinkCapsule default_base_column() { return {"base", 0, Vec3::Zero(), Vec3::Zero(), 1e-3}; }
 
 void read_self_collision(const Field& pairs, Robot& r) {
+  r.self_pairs_given = true;
   std::map<std::string, int> by_name;
   for (std::size_t i = 0; i < r.capsules.size(); ++i) by_name[r.capsules[i].name] = static_cast<int>(i);
   for (std::size_t i = 0; i < pairs.size(); ++i) {
@@ -147,14 +148,12 @@ void read_self_collision(const Field& pairs, Robot& r) {
 
 }  // namespace io
 
-namespace {
 bool has_urdf_suffix(const std::string& file) {
   if (file.size() < 5) return false;
   std::string ext = file.substr(file.size() - 5);
   for (char& ch : ext) ch = static_cast<char>(std::tolower(static_cast<unsigned char>(ch)));
   return ext == ".urdf";
 }
-}  // namespace
 
 Robot load_robot_file(const std::string& file) {
   if (has_urdf_suffix(file)) return load_urdf_file(file);

@@ -2,11 +2,14 @@
 
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
+#include <optional>
 #include <sstream>
 
 #include "apfstar/core/error.hpp"
 #include "apfstar/geometry/bounding.hpp"
 #include "apfstar/io/robot_file.hpp"
+#include "apfstar/io/urdf_file.hpp"
 #include "yaml_fields.hpp"
 
 namespace apfstar {
@@ -148,7 +151,7 @@ void planner(const Field& f, PlannerSettings& s) {
   }
 }
 
-Scenario parse_scenario(const std::string& text, const std::string& name);
+Scenario parse_scenario(const std::string& text, const std::string& name, const std::vector<SourceFile>* embedded);
 
 }  // namespace
 
@@ -161,15 +164,47 @@ void apply_planner_setting(PlannerSettings& settings, const std::string& key,
 }
 
 Scenario parse_scenario_text(const std::string& text, const std::string& name) {
-  return io::guard_yaml(name, [&] { return parse_scenario(text, name); });
+  return io::guard_yaml(name, [&] { return parse_scenario(text, name, nullptr); });
+}
+
+Scenario parse_scenario_sources(const std::vector<SourceFile>& sources) {
+  if (sources.empty()) throw InputError("(embedded scenario): no files");
+  const SourceFile& first = sources.front();
+  return io::guard_yaml(first.file, [&] { return parse_scenario(first.text, first.file, &sources); });
 }
 
 namespace {
-Scenario parse_scenario(const std::string& text, const std::string& name) {
+/// The robot file `path` (and, for a URDF, its collision YAML when there is one), from `embedded`
+/// when given, else from the disk; each file read is appended to `read`.
+Robot robot_from_files(const std::string& path, const std::vector<SourceFile>* embedded,
+                       std::vector<SourceFile>& read) {
+  const auto text_of = [&](const std::string& file) -> std::optional<std::string> {
+    if (embedded) {
+      for (const SourceFile& f : *embedded) {
+        if (f.file == file) return f.text;
+      }
+      return std::nullopt;
+    }
+    std::error_code ec;
+    if (file != path && !std::filesystem::exists(file, ec)) return std::nullopt;
+    return io::read_text_file(file);
+  };
+  const std::optional<std::string> text = text_of(path);
+  if (!text) throw InputError(path + ": not among the report's embedded files");
+  read.push_back({path, *text});
+  if (!has_urdf_suffix(path)) return parse_robot_text(*text, path);
+  const std::string yaml_file = urdf_collision_file(path);
+  const std::optional<std::string> yaml = text_of(yaml_file);
+  if (yaml) read.push_back({yaml_file, *yaml});
+  return yaml ? parse_urdf_text(*text, path, *yaml, yaml_file) : parse_urdf_text(*text, path);
+}
+
+Scenario parse_scenario(const std::string& text, const std::string& name, const std::vector<SourceFile>* embedded) {
   const Field root = io::parse_yaml_text(text, name);
   root.only_keys({"robot", "start", "goal", "obstacles", "planner", "tool", "kind", "name", "description"});
   Scenario s;
   s.file = name;
+  s.sources.push_back({name, text});
   s.robot_name = root.has("robot") ? root["robot"].text() : "irb120";
   if (s.robot_name != "irb120") {
     // A relative robot path is relative to the scenario's folder.
@@ -177,7 +212,7 @@ Scenario parse_scenario(const std::string& text, const std::string& name) {
     const auto slash = name.find_last_of('/');
     if (!path.empty() && path[0] != '/' && slash != std::string::npos) path = name.substr(0, slash + 1) + path;
     try {
-      s.robot = load_robot(path);
+      s.robot = robot_from_files(path, embedded, s.sources);
     } catch (const InputError& e) {
       root["robot"].fail(std::string("cannot load the robot: ") + e.what());
     }

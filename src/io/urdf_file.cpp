@@ -206,25 +206,6 @@ void read_collision(const std::vector<Placed>& chain, const Frame& tip, const Re
   }
 }
 
-/// Without self_collision pairs: capsules on links at least two joints apart that are apart at
-/// q = 0 (pairs touching there are taken to be joined, as at the wrist).
-void default_self_pairs(Robot& r) {
-  const ForwardKinematics fk(r);
-  const FrameSet home = fk.frames(Joints::Zero());
-  const auto world = [&](const LinkCapsule& c) {
-    return Capsule{home[c.frame].apply(c.start_m), home[c.frame].apply(c.end_m), c.radius_m};
-  };
-  const int n = static_cast<int>(r.capsules.size());
-  for (int i = 0; i < n; ++i) {
-    for (int k = i + 1; k < n; ++k) {
-      if (std::abs(r.capsules[i].frame - r.capsules[k].frame) < 2) continue;
-      if (capsule_capsule_distance_m(world(r.capsules[i]), world(r.capsules[k])) > 0) {
-        r.self_collision_pairs.push_back({i, k});
-      }
-    }
-  }
-}
-
 /// TinyXML (under urdfdom) reads past the end of a multi-byte UTF-8 sequence cut short by the end
 /// of the text or by a NUL, so the text must be NUL-free UTF-8 before any XML parsing. And urdfdom
 /// hands the text it cannot read to console_bridge as a printf format: a '%' in an attribute
@@ -395,7 +376,6 @@ Robot parse(const std::string& xml, const std::string& name,
                                " collision capsules; apfstar holds " +
                                std::to_string(kMaxCapsules - 2));
   }
-  if (!yaml_pairs) default_self_pairs(r);
   return r;
 }
 

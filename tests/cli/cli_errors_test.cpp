@@ -65,6 +65,13 @@ std::string csv_rows(std::size_t rows, const std::string& row) {
 
 const std::string kPlan = "plan {d}/s.yaml --no-view --out {out}";
 
+/// A report.json beside s.yaml with the given path and the trajectory keys export reads.
+std::string report_of(const std::string& path) {
+  return "{\"path\": " + path + ", \"success\": true, \"scenario\": \"s.yaml\", \"planner\": \"apf\", "
+         "\"trajectory\": {\"speed_scale\": 0.25, \"sample_rate_hz\": 250, \"blend_deviation_rad\": 0, "
+         "\"blend_clearance_m\": 0}}";
+}
+
 std::vector<Case> cases() {
   const std::string exp2 = "{src}/scenarios/paper-experiment-2.yaml";
   return {
@@ -134,6 +141,9 @@ std::vector<Case> cases() {
       {"E-PRB-06", {{"s.yaml", text(kStart + "goal: {position: [2, 0, 0.5]}\n")}}, kPlan, 2,
        {"s.yaml: goal \\(line 2\\): position \\(2.000, 0.000, 0.500\\) is [0-9.]+ m from the shoulder, beyond the "
         "arm's reach of [0-9.]+ m"}},
+      {"E-PRB-07", {{"s.yaml", text(kStart + "goal: {position: [0, 0, 0.1]}\n")}}, kPlan, 2,
+       {"s.yaml: goal \\(line 2\\): the goal configuration is in collision: links '[a-z_]+' and '[a-z_]+'",
+        "'base'"}},
       // ---- command line
       {"E-CLI-01", {}, "plann {d}/s.yaml", 2, {"^apfstar: error: unknown command 'plann' \\(commands: fk, ik,"}},
       {"E-CLI-02", {{"s.yaml", text(kOk)}}, kPlan + " --bogus", 2, {"The following argument was not expected: --bogus"}, false},
@@ -193,6 +203,21 @@ std::vector<Case> cases() {
        {"^apfstar: error: .*p.csv: waypoint 1: joint 2 = 171.88[0-9]* deg is outside its limits \\[-110, 110\\] deg"}},
       {"E-PATH-10", {{"s.yaml", text(kOk)}, {"r.json", text("{\"path\": [[0, 0, 0, 0, 0]]}")}},
        "check {d}/s.yaml --path {d}/r.json", 2, {"^apfstar: error: .*r.json: path\\[0\\] \\(line 1\\): expected 6 numbers, got 5"}},
+      {"E-PATH-11",
+       {{"s.yaml", text(kOk)}, {"p.csv", text(csv_rows(1, "0.1,0,0,0,0,0\n") + "0.5235987755982988,0.17453292519943295,0,0,0,0\n")}},
+       "view {d}/s.yaml {d}/p.csv --out {out}/v.html", 2,
+       {"^apfstar: error: .*p.csv: waypoint 0 is not the scenario's start \\(a joint differs by 5.72958 deg\\)"}},
+      {"E-PATH-12", {{"s.yaml", text(kOk)}, {"r.json", text(report_of("[[0,0,0,0,0,0], [0.1,0,0,0,0,0]]"))}},
+       "export {d}/r.json --format rapid --out {out}/p.mod", 2,
+       {"^apfstar: error: .*r.json: the last waypoint is [0-9.e-]+ m from the goal, beyond the goal tolerance of "
+        "1e-06 m: nothing to export"}},
+      {"E-PATH-13",
+       {{"s.yaml", text(kStart + "goal: {joints_deg: [60, 0, 0, 0, 0, 0]}\nobstacles:\n"
+                        "  - {center: [0.3239, 0.187, 0.63], radius: 0.05}\n")},
+        {"r.json", text(report_of("[[0,0,0,0,0,0], [1.0471975511965976,0,0,0,0,0]]"))}},
+       "export {d}/r.json --format rapid --out {out}/p.mod", 2,
+       {"^apfstar: error: .*r.json: segment 0 \\(waypoints 0 to 1\\) is not collision-free: link '[a-z_]+' and "
+        "obstacle 1 at [0-9.]+% of its length"}},
       // ---- robot files
       {"E-ROB-01", {}, "fk --robot {d}/absent-robot.yaml --joints-deg 0,0,0,0,0,0", 2,
        {"^apfstar: error: .*absent-robot.yaml"}},

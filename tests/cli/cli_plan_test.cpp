@@ -232,7 +232,8 @@ TEST(CliExport, AReportFromAnotherSceneIsRefused) {
   const auto r = run_apfstar("export " + dir + "/report.json --format rapid --scenario " + dir + "/wall.yaml --out " +
                              dir + "/p.mod");
   EXPECT_EQ(r.status, 2) << r.out << r.err;
-  EXPECT_NE(r.err.find("its path is not collision-free in " + dir + "/wall.yaml"), std::string::npos) << r.err;
+  // Judged as every read-back path is (planning/path_verdict.hpp): it does not start there.
+  EXPECT_NE(r.err.find("report.json: waypoint 0 is not the scenario's start"), std::string::npos) << r.err;
   EXPECT_FALSE(std::filesystem::exists(dir + "/p.mod"));
 }
 

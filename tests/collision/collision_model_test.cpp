@@ -163,8 +163,11 @@ TEST(CollisionModel, PairLoopSkipsOnlyPairsBeyondItsLimit) {
   EXPECT_GT(skipped, visited / 4) << skipped << " skipped, " << visited << " visited";
 }
 
-TEST(CollisionModel, ToolInheritsTheFlangeCapsulesSelfCollisionPartners) {
-  const CollisionModel model(irb120(), {}, ToolCapsule{0.1, 0.02, 0.0});
+TEST(CollisionModel, WithAGivenListTheToolInheritsTheFlangeCapsulesSelfCollisionPartners) {
+  Robot robot = irb120();
+  robot.self_pairs_given = true;  // as a robot file's self_collision list (else generated: self_pairs_test)
+  robot.self_collision_pairs = {{0, 2}};
+  const CollisionModel model(robot, {}, ToolCapsule{0.1, 0.02, 0.0});
   // upper_arm-wrist from the robot, then upper_arm-tool inherited.
   ASSERT_EQ(model.self_pairs().size(), 2u);
   EXPECT_EQ(model.capsules()[model.self_pairs()[1][1]].link.name, "tool");

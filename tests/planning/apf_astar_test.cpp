@@ -4,6 +4,8 @@
 
 #include <gtest/gtest.h>
 
+#include <optional>
+
 #include <cstdio>
 #include <filesystem>
 
@@ -228,12 +230,27 @@ TEST(ApfAstar, SolvesAtLeast95PercentOfSolvableRandomScenesWithItsDefaults) {
   EXPECT_GE(solved, solvable - std::max(1, solvable * 5 / 100));  // 95%, or one miss on a small set
 }
 
+// The example scenes were made solvable for link-obstacle checks alone. Two goals put the arm into
+// its own base column (case 0: a goal position 0.12 m from the column's axis at 0.13 m height;
+// case 5: the shoulder at 109 deg folds the forearm through it): every robot body pair that can
+// meet is checked (self_pairs.hpp), so they are refused up front, naming the base. The other
+// fourteen are solved.
 TEST(ApfAstar, TheSixteenExampleScenes) {
   int solved = 0, total = 0;
+  std::vector<int> into_the_base;
   for (int i = 0; i < 16; ++i) {
     char name[32];
     std::snprintf(name, sizeof name, "case_%03d.json", i);
-    const Problem p = resolve_problem(load_scenario(example(name)));
+    const Scenario scenario = load_scenario(example(name));
+    std::optional<Problem> resolved;
+    const std::string error = test::error_of([&] { resolved = resolve_problem(scenario); });
+    if (!resolved) {
+      EXPECT_NE(error.find("the goal configuration is in collision: links '"), std::string::npos) << error;
+      EXPECT_NE(error.find("'base'"), std::string::npos) << error;
+      into_the_base.push_back(i);
+      continue;
+    }
+    const Problem& p = *resolved;
     const PlanResult r = plan(p);
     ++total;
     EXPECT_TRUE(check_path(*p.model, r.path).collision_free) << name;
@@ -244,8 +261,10 @@ TEST(ApfAstar, TheSixteenExampleScenes) {
     std::printf("[ examples ] %s: %-16s %lld iterations, %.2f ms: %s\n", name, to_string(r.status),
                 static_cast<long long>(r.iterations), r.planning_time_s * 1e3, r.message.c_str());
   }
-  std::printf("[ examples ] apf-astar solved %d of %d\n", solved, total);
-  EXPECT_EQ(solved, total);  // all sixteen are solvable
+  std::printf("[ examples ] apf-astar solved %d of %d (%zu refused: goal in the base)\n", solved, total,
+              into_the_base.size());
+  EXPECT_EQ(into_the_base, (std::vector<int>{0, 5}));
+  EXPECT_EQ(solved, total);  // all the others are solvable
 }
 
 }  // namespace

@@ -142,6 +142,7 @@ struct PlanReport {
   TimingSettings timing;
   std::string planner;
   std::string scenario;  ///< the scenario file as `plan` was given it
+  nlohmann::json document;  ///< the whole report (for scenario_of_report)
 };
 [[nodiscard]] PlanReport read_plan_report(const std::string& file);
 

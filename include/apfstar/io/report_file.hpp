@@ -45,6 +45,27 @@ void add_trajectory(nlohmann::json& report, const TimedPath& timed, const Timing
 /// InputError naming `file` and the key when the object is missing or malformed.
 [[nodiscard]] TimingSettings timing_settings_from_report(const nlohmann::json& report, const std::string& file);
 
+/// A planner setting given on the command line (--planner, --seed, --set KEY=VALUE, ...): KEY and
+/// VALUE as apply_planner_setting takes them.
+struct SettingOverride {
+  std::string key;
+  std::string value;
+};
+
+/// Adds `scenario_sources` (every file the scenario was read from, `file` and `text`, the scenario
+/// first) and `scenario_settings` (the overrides, in the order applied): with them a report folder
+/// can be copied anywhere and still be checked, viewed and exported.
+void add_scenario_sources(nlohmann::json& report, const Scenario& scenario,
+                          const std::vector<SettingOverride>& overrides);
+
+/// The scenario a report was planned in: its embedded `scenario_sources` with `scenario_settings`
+/// applied; for a report without them (written before they existed), the file its `scenario`
+/// names, as written or else beside the report. Raises InputError naming `report_file`.
+[[nodiscard]] Scenario scenario_of_report(const nlohmann::json& report, const std::string& report_file);
+
+/// A scenario file, or a report.json standing for the scenario it carries (scenario_of_report).
+[[nodiscard]] Scenario load_scenario_or_report(const std::string& file);
+
 /// "q1,...,q6" header then one row per waypoint, radians, round-trip exact (17 digits).
 [[nodiscard]] std::string path_csv(const std::vector<Joints>& path);
 

@@ -22,6 +22,12 @@ struct ConfigSpec {
   std::string where;  ///< "FILE: goal (line 3)" for messages
 };
 
+/// One input file as it was read: its name as opened and its whole text.
+struct SourceFile {
+  std::string file;
+  std::string text;
+};
+
 struct Scenario {
   std::string file;
   std::string robot_name;
@@ -34,11 +40,18 @@ struct Scenario {
   PlannerSettings planner;
   std::string kind;  ///< optional free label (the scene generator writes its kind)
   std::string description;
+  /// Every file the scenario was read from, the scenario first, then its robot file (and a URDF's
+  /// collision YAML): what a report embeds so that it can be checked, viewed and exported from
+  /// any folder (parse_scenario_sources reads them back).
+  std::vector<SourceFile> sources;
 };
 
 /// Reads and validates a scenario file; raises InputError naming file, key and line.
 [[nodiscard]] Scenario load_scenario(const std::string& file);
 [[nodiscard]] Scenario parse_scenario_text(const std::string& text, const std::string& name);
+/// The scenario from the files a previous read recorded (Scenario::sources, the scenario first):
+/// the same scenario, without touching the disk. Raises InputError as load_scenario does.
+[[nodiscard]] Scenario parse_scenario_sources(const std::vector<SourceFile>& sources);
 
 /// Applies one `planner` key given as text (the command line's --set KEY=VALUE), with the same
 /// checks as the file; `where` names the source in errors.

@@ -63,11 +63,15 @@ struct Robot {
   std::optional<JointChain> chain;
   /// Moving link capsules, in chain order. Checked against obstacles (Eq. 5).
   std::vector<LinkCapsule> capsules;
-  /// Pairs of indices into `capsules` checked for self-collision (Eq. 6).
-  std::vector<std::array<int, 2>> self_collision_pairs;
   /// The static base column (frame 0). Obstacles may not intersect it; it never moves.
   LinkCapsule base_column;
-  /// Indices into `capsules` checked against the base column (self-collision with the base).
+  /// False (the default): the collision model checks every pair of bodies (base column, link
+  /// capsules, tool) that is neither rigid nor joined (collision/self_pairs.hpp). True: exactly
+  /// the pairs below, as a robot file's `self_collision` list gives them (Eq. 6).
+  bool self_pairs_given = false;
+  /// Pairs of indices into `capsules` checked for self-collision, when self_pairs_given.
+  std::vector<std::array<int, 2>> self_collision_pairs;
+  /// Indices into `capsules` checked against the base column, when self_pairs_given.
   std::vector<int> base_collision_capsules;
 
   [[nodiscard]] Joints lower_limits() const;

@@ -1,0 +1,42 @@
+// The repository stands alone: every test reads its data from inside the clone (issue 14, item
+// 11: four tests used to read ../shared/examples and failed in a clone without it).
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <string>
+
+#include "test_support.hpp"
+
+namespace apfstar {
+namespace {
+
+namespace fs = std::filesystem;
+
+bool inside(const fs::path& dir, const fs::path& root) {
+  const fs::path d = fs::weakly_canonical(dir), r = fs::weakly_canonical(root);
+  const auto mismatch = std::mismatch(r.begin(), r.end(), d.begin(), d.end());
+  return mismatch.first == r.end();
+}
+
+TEST(TestData, TheDataFoldersExistInsideTheRepository) {
+  for (const char* dir : {APFSTAR_TEST_DATA_DIR, APFSTAR_EXAMPLES_DIR}) {
+    EXPECT_TRUE(fs::is_directory(dir)) << dir;
+    EXPECT_TRUE(inside(dir, APFSTAR_SOURCE_DIR)) << dir << " is outside " << APFSTAR_SOURCE_DIR;
+  }
+}
+
+TEST(TestData, NoTestNamesAFolderBesideTheRepository) {
+  int files = 0;
+  for (const auto& e : fs::recursive_directory_iterator(test::source_path("tests"))) {
+    if (!e.is_regular_file() || e.path().filename() == "test_data_test.cpp") continue;
+    const std::string ext = e.path().extension().string();
+    if (ext != ".cpp" && ext != ".hpp" && ext != ".mjs" && ext != ".txt") continue;
+    ++files;
+    const std::string text = test::slurp(e.path().string());
+    EXPECT_EQ(text.find("../shared"), std::string::npos) << e.path();
+  }
+  EXPECT_GT(files, 20);
+}
+
+}  // namespace
+}  // namespace apfstar
