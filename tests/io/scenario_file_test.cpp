@@ -129,3 +129,39 @@ TEST(ScenarioFile, RegressionFuzzListAsAMappingKeyIsAnInputError) {
 
 }  // namespace
 }  // namespace apfstar
+
+namespace apfstar {
+namespace {
+
+// A report carries every file its scenario was read from (issue 14, item 9): the scenario, the
+// robot file and a URDF's collision YAML read back from the sources alone, with the files gone.
+TEST(ScenarioFile, TheSourcesAloneGiveTheSameScenarioAfterTheFilesAreGone) {
+  namespace fs = std::filesystem;
+  const std::string dir = test::temp_dir("scenario_sources");
+  fs::copy_file(test::source_path("robots/irb120.urdf"), dir + "/arm.urdf");
+  fs::copy_file(test::source_path("robots/irb120.collision.yaml"), dir + "/arm.collision.yaml");
+  std::ofstream(dir + "/s.yaml") << "robot: arm.urdf\nstart: {joints_deg: [0, 0, 0, 0, 0, 0]}\n"
+                                 << "goal: {joints_deg: [30, 0, 0, 0, 0, 0]}\n"
+                                 << "obstacles:\n  - {center: [0.5, 0.3, 0.5], radius: 0.05}\n";
+  const Scenario read = load_scenario(dir + "/s.yaml");
+  ASSERT_EQ(read.sources.size(), 3u);
+  EXPECT_EQ(read.sources[1].file, dir + "/arm.urdf");
+  EXPECT_EQ(read.sources[2].file, dir + "/arm.collision.yaml");
+  fs::remove_all(dir);
+  const Scenario again = parse_scenario_sources(read.sources);
+  ASSERT_TRUE(again.robot.chain.has_value());
+  ASSERT_EQ(again.robot.capsules.size(), read.robot.capsules.size());
+  for (std::size_t i = 0; i < read.robot.capsules.size(); ++i) {
+    EXPECT_EQ(again.robot.capsules[i].end_m, read.robot.capsules[i].end_m);
+  }
+  EXPECT_EQ(again.robot.joints[5].max_acceleration_rad_s2, read.robot.joints[5].max_acceleration_rad_s2);
+  EXPECT_EQ(again.obstacles.size(), 1u);
+  EXPECT_EQ(again.goal.joints, read.goal.joints);
+  // A robot file missing from the sources is named.
+  std::vector<SourceFile> scenario_only{read.sources.front()};
+  EXPECT_NE(test::error_of([&] { (void)parse_scenario_sources(scenario_only); }).find("not among the report's embedded files"),
+            std::string::npos);
+}
+
+}  // namespace
+}  // namespace apfstar
