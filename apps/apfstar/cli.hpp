@@ -19,6 +19,8 @@ using Action = std::function<int()>;
 inline constexpr int kExitDone = 0;
 inline constexpr int kExitNoPath = 1;
 inline constexpr int kExitBadInput = 2;
+/// An internal error (a bug) or an exhausted resource (out of memory): never a user's mistake.
+inline constexpr int kExitInternal = 3;
 
 void add_fk(CLI::App& app, Action& action);
 void add_ik(CLI::App& app, Action& action);
@@ -30,6 +32,26 @@ void add_paper(CLI::App& app, Action& action);
 void add_scenes(CLI::App& app, Action& action);
 void add_bench(CLI::App& app, Action& action);
 void add_export(CLI::App& app, Action& action);
+
+/// CLI11 check of every file and folder option: an empty path (an unset variable in a script)
+/// is refused, never read as the current folder or the root (docs/errors.md E-CLI-21).
+const CLI::Validator& path_given();
+/// CLI11 check of every --seed: decimal digits only, a whole number in [0, 2^64 - 1] (E-CLI-22).
+const CLI::Validator& whole_seed();
+/// Refuses, before any work, an output folder that cannot be created or written (E-OUT-01, a
+/// dangling symbolic link E-OUT-02); creates nothing.
+void check_output_folder(const std::string& dir);
+/// The same for an output file (its folder is created later if missing); a folder in its place
+/// is refused (E-OUT-03).
+void check_output_file(const std::string& file);
+/// Refuses a path with a component longer than the system's longest file name (NAME_MAX, 255
+/// bytes): no such file can exist, and std::filesystem would throw (E-OUT-05). `where` starts the
+/// message, `hint` ends it.
+void require_name_fits(const std::string& path, const std::string& where, const std::string& hint);
+
+/// The top-level handler: runs `body` and turns every exception into one line on stderr and an
+/// exit status: InputError 2, std::bad_alloc and any other exception 3 (docs/errors.md).
+int run_guarded(const std::function<int()>& body);
 
 /// Exactly `expected` comma-separated finite numbers; names the option in every error.
 std::vector<double> parse_numbers(const std::string& text, std::size_t expected, const std::string& option);

@@ -1,6 +1,7 @@
 // apfstar bench: planners side by side on a folder of scenarios or a generated set
 // (bench_runner.hpp); prints the tables and targets, writes DIR/bench.{md,csv,json} and
 // DIR/bench-runs.csv.
+#include <algorithm>
 #include <cstdio>
 #include <fstream>
 #include <iostream>
@@ -22,7 +23,7 @@ struct Options {
   int count = 10;
   std::uint64_t seed = 1;
   std::string kind = "all";
-  std::string planners;
+  std::optional<std::string> planners;
   std::string out = ".";
   int repeats = 1;
   double time_limit_s = 0.0;
@@ -34,12 +35,25 @@ struct Options {
   const CLI::Option* time_option = nullptr;
 };
 
-std::vector<std::string> split_commas(const std::string& text) {
+std::string planner_list() {
+  std::string list;
+  for (const std::string& n : bench_planner_names()) list += (list.empty() ? "" : ", ") + n;
+  return list;
+}
+
+/// --planners A,B,...: each name once; an empty list or name is refused (E-CLI-19, E-CLI-23).
+std::vector<std::string> parse_planner_list(const std::string& text) {
   std::vector<std::string> out;
-  std::stringstream s(text);
+  std::stringstream s(text + ",");
   std::string item;
   while (std::getline(s, item, ',')) {
-    if (!item.empty()) out.push_back(item);
+    if (item.empty()) {
+      throw InputError("--planners: an empty planner name in '" + text + "' (known: " + planner_list() + ")");
+    }
+    if (std::find(out.begin(), out.end(), item) != out.end()) {
+      throw InputError("--planners: '" + item + "' is given twice in '" + text + "'; name each planner once");
+    }
+    out.push_back(item);
   }
   return out;
 }
@@ -86,7 +100,8 @@ void print_progress(const BenchProgress& p) {
 
 int run(const Options& o) {
   BenchOptions bench;
-  if (!o.planners.empty()) bench.planners = split_commas(o.planners);
+  check_output_folder(o.out);
+  if (o.planners) bench.planners = parse_planner_list(*o.planners);
   if (o.repeats < 1 || o.repeats > 10000) {
     throw InputError("--repeats: must be between 1 and 10000, got " + std::to_string(o.repeats));
   }
@@ -155,14 +170,17 @@ void add_bench(CLI::App& app, Action& action) {
       "bench", "Planners side by side on a folder of scenarios, or on generated scenes of every kind: per-kind "
                "success, times, path lengths, clearance, target error, the targets; writes DIR/bench.md, "
                "DIR/bench.csv, DIR/bench-runs.csv, DIR/bench.json (exit 1 if a success failed re-certification)");
-  sub->add_option("scenario_dir", o->scenario_dir, "Folder of scenario files (default: generated scenes)");
+  sub->add_option("scenario_dir", o->scenario_dir, "Folder of scenario files (default: generated scenes)")
+      ->check(path_given());
   o->count_option = sub->add_option("--count", o->count, "Generated scenes per kind")->capture_default_str();
-  o->seed_option = sub->add_option("--seed", o->seed, "Seed of the generated scenes")->capture_default_str();
+  o->seed_option = sub->add_option("--seed", o->seed, "Seed of the generated scenes")
+                        ->capture_default_str()
+                        ->check(whole_seed());
   o->kind_option = sub->add_option("--kind", o->kind, "Generated kind, or all")->capture_default_str();
   std::string names;
   for (const std::string& n : default_bench_planners()) names += (names.empty() ? "" : ",") + n;
   sub->add_option("--planners", o->planners, "Comma-separated planners (default " + names + "; also prm, rrt-star, bit-star)");
-  sub->add_option("--out", o->out, "Output folder")->capture_default_str();
+  sub->add_option("--out", o->out, "Output folder")->capture_default_str()->check(path_given());
   sub->add_option("--repeats", o->repeats, "Runs of each planner on each scene (for timing)")->capture_default_str();
   o->time_option = sub->add_option("--time-limit-s", o->time_limit_s, "Time budget of every run (default: each scene's, 10 s)");
   sub->add_option("--set", o->settings, "KEY=VALUE planner setting for every run (repeatable)");

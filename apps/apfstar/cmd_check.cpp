@@ -102,9 +102,11 @@ void add_check(CLI::App& app, Action& action) {
       "check", "Collision check of one configuration, or certify every segment of a path "
                "(exit 0 free, 1 collision, 2 bad input)");
   sub->add_option("scenario", o->scenario, "Scenario file (its robot, obstacles and tool are used)")
-      ->required();
+      ->required()
+      ->check(path_given());
   sub->add_option("--joints-deg", o->joints_deg, "One configuration A,B,C,D,E,F in degrees");
-  sub->add_option("--path", o->path, "A path.csv or report.json to certify segment by segment");
+  sub->add_option("--path", o->path, "A path.csv or report.json to certify segment by segment")
+      ->check(path_given());
   sub->add_flag("--json", o->json,
                 "Print JSON: collision, clearance_m, closest_pair; or collision_free, "
                 "min_clearance_m, first_colliding_segment");

@@ -30,9 +30,12 @@ struct Options {
 /// to the report's folder.
 std::string scenario_of(const std::string& report_file, const std::string& named) {
   namespace fs = std::filesystem;
-  if (named.empty() || fs::path(named).is_absolute() || fs::exists(named)) return named;
+  if (named.empty()) return named;
+  require_name_fits(named, report_file + ": scenario", "; give --scenario FILE");
+  std::error_code ec;
+  if (fs::path(named).is_absolute() || fs::exists(named, ec)) return named;
   const fs::path beside = fs::path(report_file).parent_path() / named;
-  return fs::exists(beside) ? beside.string() : named;
+  return fs::exists(beside, ec) ? beside.string() : named;
 }
 
 int run(const Options& o) {
@@ -48,6 +51,10 @@ int run(const Options& o) {
       throw InputError("--zone: unknown zone '" + o.zone +
                        "' (auto, fine, z0, z1, z5, z10, ..., z200)");
   }
+  // The output location is checked before the work (nothing written on bad input).
+  const std::string out =
+      o.out.empty() ? (std::filesystem::path(o.report).parent_path() / export_file_name(*format)).string() : o.out;
+  if (out != "-") check_output_file(out);
   PlanReport report = read_plan_report(o.report);
   PlannerSettings limits;  // the same checks as plan's --speed and --rate-hz
   if (o.speed) apply_planner_setting(limits, "speed_scale", *o.speed, "--speed");
@@ -84,14 +91,10 @@ int run(const Options& o) {
   source.zone = o.zone;
   const std::string text = export_text(*format, source);
 
-  if (o.out == "-") {
+  if (out == "-") {
     std::cout << text;
     return kExitDone;
   }
-  const std::string out =
-      o.out.empty()
-          ? (std::filesystem::path(o.report).parent_path() / export_file_name(*format)).string()
-          : o.out;
   write_file_atomically(out, text);
   std::cout << "wrote " << out << " (" << to_string(*format) << "; trajectory "
             << source.trajectory.duration_s() << " s at speed " << source.timing.speed_scale
@@ -107,15 +110,17 @@ void add_export(CLI::App& app, Action& action) {
       "export",
       "A plan's report.json as an ABB RAPID module (rapid), or its timed trajectory as CSV "
       "(trajectory-csv) or ROS JointTrajectory JSON (trajectory-json); docs/trajectories.md");
-  sub->add_option("report", o->report, "report.json written by apfstar plan")->required();
+  sub->add_option("report", o->report, "report.json written by apfstar plan")->required()->check(path_given());
   sub->add_option("--format", o->format, "rapid, trajectory-csv or trajectory-json")->required();
   sub->add_option("--out", o->out,
                   "Output file; '-' for stdout (default: program.mod, trajectory.csv or "
                   "trajectory.json beside the "
-                  "report)");
+                  "report)")
+      ->check(path_given());
   sub->add_option(
       "--scenario", o->scenario,
-      "The scenario the report was planned in (default: the report's, as written or beside it)");
+      "The scenario the report was planned in (default: the report's, as written or beside it)")
+      ->check(path_given());
   sub->add_option("--speed", o->speed, "Speed scale in (0, 1] (default: the report's)");
   sub->add_option("--rate-hz", o->rate_hz, "Trajectory samples per second (default: the report's)");
   sub->add_option(

@@ -19,7 +19,9 @@ void add_fk(CLI::App& app, Action& action) {
   auto o = std::make_shared<Options>();
   CLI::App* sub = app.add_subcommand("fk", "Forward kinematics: flange pose and the origins of frames 0..6");
   sub->add_option("--joints-deg", o->joints_deg, "Joint angles A,B,C,D,E,F in degrees")->required();
-  sub->add_option("--robot", o->robot, "Built-in robot name or robot file (YAML, or URDF: *.urdf)")->capture_default_str();
+  sub->add_option("--robot", o->robot, "Built-in robot name or robot file (YAML, or URDF: *.urdf)")
+      ->capture_default_str()
+      ->check(path_given());
   sub->add_flag("--json", o->json, "Print JSON: position (flange [x,y,z]), frames (origins 0..6)");
   sub->callback([o, &action] {
     action = [o] {

@@ -29,7 +29,9 @@ void add_ik(CLI::App& app, Action& action) {
   sub->add_option("--reference-deg", o->reference_deg,
                   "Reference configuration in degrees; the solution closest to it comes first")
       ->capture_default_str();
-  sub->add_option("--robot", o->robot, "Built-in robot name or robot file (YAML, or URDF: *.urdf)")->capture_default_str();
+  sub->add_option("--robot", o->robot, "Built-in robot name or robot file (YAML, or URDF: *.urdf)")
+      ->capture_default_str()
+      ->check(path_given());
   sub->add_flag("--json", o->json, "Print JSON: solutions (6-vectors in radians, preferred first)");
   sub->callback([o, &action] {
     action = [o] {
@@ -47,6 +49,7 @@ void add_ik(CLI::App& app, Action& action) {
         pose.rotation = quat.toRotationMatrix();
         pose.origin_m = p;
         sols = solve_pose(robot, pose, ref);
+        if (sols.empty()) throw InputError("--quaternion: " + describe_unreachable_pose(robot, pose, ref));
       } else {
         sols = solve_position(robot, p, ref);
       }

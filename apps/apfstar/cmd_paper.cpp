@@ -115,7 +115,14 @@ std::string outcome(const Run& r) {
 }
 
 int run(const Options& o) {
-  if (o.repeats < 1 || o.repeats > 10000) throw InputError("--repeats: must be between 1 and 10000");
+  if (o.repeats < 1 || o.repeats > 10000) {
+    throw InputError("--repeats: must be between 1 and 10000, got " + std::to_string(o.repeats));
+  }
+  {  // the same range as plan's --max-iterations and the scenario's max_iterations (E-LIM-09)
+    PlannerSettings probe;
+    apply_planner_setting(probe, "max_iterations", std::to_string(o.max_iterations), "--max-iterations");
+  }
+  check_output_folder(o.out);
   const std::string dir = (std::filesystem::path(APFSTAR_SOURCE_DIR) / "scenarios").string() + "/";
   ensure_directory(o.out);
   auto progress = [&](const std::string& what) {
@@ -218,7 +225,7 @@ void add_paper(CLI::App& app, Action& action) {
   CLI::App* sub = app.add_subcommand(
       "paper", "Reproduce the paper's Tables 4 and 5 beside its numbers; writes DIR/paper.md, "
                "DIR/paper.json and each run's report");
-  sub->add_option("--out", o->out, "Output folder")->capture_default_str();
+  sub->add_option("--out", o->out, "Output folder")->capture_default_str()->check(path_given());
   sub->add_option("--repeats", o->repeats, "Runs per experiment; the median time is reported")->capture_default_str();
   sub->add_option("--max-iterations", o->max_iterations, "Iteration budget (the paper's 500)")->capture_default_str();
   sub->add_flag("--quiet", o->quiet, "No progress on stderr");

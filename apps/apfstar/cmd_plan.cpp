@@ -22,7 +22,7 @@ namespace {
 
 struct Options {
   std::string scenario;
-  std::string planner;
+  std::optional<std::string> planner;
   std::string out = ".";
   std::optional<std::uint64_t> seed;
   std::optional<std::int64_t> max_iterations;
@@ -33,7 +33,7 @@ struct Options {
   bool raw = false;
   std::optional<std::string> speed;
   std::optional<std::string> rate_hz;
-  std::string exports;
+  std::optional<std::string> exports;
 };
 
 /// The path to report: the planner's, shortened and smoothed when it reached the goal.
@@ -73,11 +73,20 @@ FinalPath final_path(const Problem& problem, const PlanResult& result, const Pat
 }
 
 int run(const Options& o) {
+  if (o.exports && o.exports->find_first_not_of(" ,") == std::string::npos) {
+    throw InputError("--export: no format in '" + *o.exports + "' (formats: rapid, trajectory-csv, trajectory-json)");
+  }
   const std::vector<ExportFormat> exports =
-      o.exports.empty() ? std::vector<ExportFormat>{} : parse_export_formats(o.exports, "--export");
+      o.exports ? parse_export_formats(*o.exports, "--export") : std::vector<ExportFormat>{};
+  // Every output location is checked before the work (nothing written on bad input).
+  check_output_folder(o.out);
+  std::vector<std::string> outputs = {"report.json", "path.csv"};
+  if (!o.no_view) outputs.emplace_back("view.html");
+  for (const ExportFormat f : exports) outputs.push_back(export_file_name(f));
+  for (const std::string& f : outputs) check_output_file(o.out + "/" + f);
   Scenario scenario = load_scenario(o.scenario);
   PlannerSettings& ps = scenario.planner;
-  if (!o.planner.empty()) apply_planner_setting(ps, "name", o.planner, "--planner");
+  if (o.planner) apply_planner_setting(ps, "name", *o.planner, "--planner");
   if (o.seed) apply_planner_setting(ps, "seed", std::to_string(*o.seed), "--seed");
   if (o.max_iterations) apply_planner_setting(ps, "max_iterations", std::to_string(*o.max_iterations), "--max-iterations");
   if (o.time_limit_s) apply_planner_setting(ps, "time_limit_s", std::to_string(*o.time_limit_s), "--time-limit-s");
@@ -191,12 +200,12 @@ void add_plan(CLI::App& app, Action& action) {
   CLI::App* sub = app.add_subcommand(
       "plan", "Plan one scenario: summary on stdout, DIR/report.json, DIR/path.csv and DIR/view.html, and with "
               "--export the robot program and trajectory files (exit 0 path found, 1 no path, 2 bad input)");
-  sub->add_option("scenario", o->scenario, "Scenario file (YAML or JSON)")->required();
+  sub->add_option("scenario", o->scenario, "Scenario file (YAML or JSON)")->required()->check(path_given());
   std::string names;
   for (const auto& n : planner_names()) names += (names.empty() ? "" : ", ") + n;
   sub->add_option("--planner", o->planner, "Planner: " + names + " (default: the scenario's, else apf-astar)");
-  sub->add_option("--out", o->out, "Output folder")->capture_default_str();
-  sub->add_option("--seed", o->seed, "Seed of the planner's random choices");
+  sub->add_option("--out", o->out, "Output folder")->capture_default_str()->check(path_given());
+  sub->add_option("--seed", o->seed, "Seed of the planner's random choices (0 to 2^53)")->check(whole_seed());
   sub->add_option("--max-iterations", o->max_iterations, "Iteration budget (APF steps + A* expansions)");
   sub->add_option("--time-limit-s", o->time_limit_s, "Wall-time budget in seconds");
   sub->add_option("--set", o->settings, "Any planner setting KEY=VALUE (see docs/file-formats.md); repeatable");

@@ -42,6 +42,7 @@ int run(const Options& o) {
   if (o.format != "yaml" && o.format != "json") {
     throw InputError("--format: expected yaml or json, got '" + o.format + "'");
   }
+  check_output_folder(o.out);
   const std::vector<GeneratedScene> scenes = generate_scenes(kinds, o.count, o.seed);
   ensure_directory(o.out);
   for (const GeneratedScene& s : scenes) {
@@ -63,9 +64,11 @@ void add_scenes(CLI::App& app, Action& action) {
       "scenes", "Writes seeded benchmark scenarios: DIR/<kind>-<index>.yaml (kinds: " + kind_list() +
                     "; docs/benchmarks.md defines each)");
   sub->add_option("--count", o->count, "Scenes per kind")->capture_default_str();
-  sub->add_option("--seed", o->seed, "Seed: scene i of a kind depends on (seed, kind, i) only")->capture_default_str();
+  sub->add_option("--seed", o->seed, "Seed: scene i of a kind depends on (seed, kind, i) only")
+      ->capture_default_str()
+      ->check(whole_seed());
   sub->add_option("--kind", o->kind, "One kind, or all")->capture_default_str();
-  sub->add_option("--out", o->out, "Output folder")->capture_default_str();
+  sub->add_option("--out", o->out, "Output folder")->capture_default_str()->check(path_given());
   sub->add_option("--format", o->format, "yaml or json")->capture_default_str();
   sub->add_flag("--quiet", o->quiet, "Print nothing");
   sub->callback([o, &action] { action = [o] { return run(*o); }; });

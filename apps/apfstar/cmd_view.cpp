@@ -62,10 +62,12 @@ Kind classify(const std::string& file) {
 /// to the report's own folder.
 std::string scenario_of_report(const ViewPath& v) {
   if (v.scenario.empty()) return {};
+  require_name_fits(v.scenario, v.source + ": scenario", "; give --scenario FILE");
   const fs::path p(v.scenario);
-  if (p.is_absolute() || fs::exists(p)) return p.string();
+  std::error_code ec;
+  if (p.is_absolute() || fs::exists(p, ec)) return p.string();
   const fs::path beside = fs::path(v.source).parent_path() / p;
-  if (fs::exists(beside)) return beside.string();
+  if (fs::exists(beside, ec)) return beside.string();
   throw InputError(v.source + ": scenario: '" + v.scenario +
                    "' not found (neither from here nor beside the report); give --scenario FILE");
 }
@@ -76,6 +78,15 @@ bool same_file(const std::string& a, const std::string& b) {
 }
 
 int run(const Options& o) {
+  // Every output location is checked before the work (nothing written on bad input).
+  check_output_file(o.out);
+  if (!o.figures.empty()) {
+    check_output_folder(o.figures);
+    const std::string base = o.figures + "/" + fs::path(o.out).stem().string();
+    for (const char* f : {"-projections.svg", "-joints.svg", "-projections.png", "-joints.png"}) {
+      check_output_file(base + f);
+    }
+  }
   std::string scenario_file = o.scenario;
   std::vector<ViewPath> paths;
   for (const std::string& in : o.inputs) {
@@ -153,14 +164,17 @@ void add_view(CLI::App& app, Action& action) {
               "reports, overlaid each in its own color; see docs/viewer.md");
   sub->add_option("inputs", o->inputs,
                   "report.json files (each names its scenario), path.csv files, and/or one scenario file")
-      ->required();
-  sub->add_option("--scenario", o->scenario, "The scenario (default: the one the reports name)");
-  sub->add_option("--out", o->out, "The HTML file to write")->capture_default_str();
+      ->required()
+      ->check(path_given());
+  sub->add_option("--scenario", o->scenario, "The scenario (default: the one the reports name)")
+      ->check(path_given());
+  sub->add_option("--out", o->out, "The HTML file to write")->capture_default_str()->check(path_given());
   sub->add_option("--title", o->title, "Page title (default: the scenario's description)");
   sub->add_option("--label", o->labels, "Legend label of each report, in order (repeatable)");
   sub->add_option("--figures", o->figures,
                   "Also write static figures to this folder: OUT-projections.svg, OUT-joints.svg (and PNGs "
-                  "where rsvg-convert is installed)");
+                  "where rsvg-convert is installed)")
+      ->check(path_given());
   sub->callback([o, &action] { action = [o] { return run(*o); }; });
 }
 

@@ -2,6 +2,7 @@
 #include <charconv>
 #include <chrono>
 #include <cstdio>
+#include <filesystem>
 #include <iostream>
 #include <memory>
 #include <nlohmann/json.hpp>
@@ -50,9 +51,18 @@ int run(const Options& o) {
   }
   const Robot robot = load_robot(o.robot);
   if (!o.view.empty() && !view_page_available()) (void)render_workspace_html(robot, {}, 0);  // says why
-  ensure_directory(o.out);
+  // Every output location is checked before the work (nothing written on bad input).
   const std::string csv_path = o.out + "/workspace.csv";
   const std::string svg_path = o.out + "/workspace.svg";
+  check_output_folder(o.out);
+  check_output_file(csv_path);
+  check_output_file(svg_path);
+  if (!o.view.empty()) check_output_file(o.view);
+  ensure_directory(o.out);
+  if (!o.view.empty()) {
+    const std::filesystem::path parent = std::filesystem::path(o.view).parent_path();
+    if (!parent.empty()) ensure_directory(parent.string());
+  }
   // Keep an evenly strided subset for the CSV and the picture, so memory stays bounded.
   const std::int64_t csv_stride = o.csv_max == 0 ? 0 : (o.samples + o.csv_max - 1) / o.csv_max;
   const std::int64_t fig_stride = std::max<std::int64_t>(1, o.samples / 20000);
@@ -135,16 +145,18 @@ void add_workspace(CLI::App& app, Action& action) {
   CLI::App* sub = app.add_subcommand(
       "workspace", "Monte Carlo workspace: x/y/z ranges beside the paper's Table 2; writes "
                    "DIR/workspace.csv (points) and DIR/workspace.svg (three projections)");
-  sub->add_option("--robot", o->robot, "Built-in robot name or robot file (YAML, or URDF: *.urdf)")->capture_default_str();
+  sub->add_option("--robot", o->robot, "Built-in robot name or robot file (YAML, or URDF: *.urdf)")
+      ->capture_default_str()
+      ->check(path_given());
   sub->add_option("--samples", o->samples, "Number of random configurations")->capture_default_str();
-  sub->add_option("--seed", o->seed, "Seed of the random generator")->capture_default_str();
-  sub->add_option("--out", o->out, "Output folder")->capture_default_str();
+  sub->add_option("--seed", o->seed, "Seed of the random generator")->capture_default_str()->check(whole_seed());
+  sub->add_option("--out", o->out, "Output folder")->capture_default_str()->check(path_given());
   sub->add_option("--csv-max", o->csv_max,
                   "Write at most this many points to the CSV (an even subset beyond; 0: none)")
       ->capture_default_str();
   sub->add_flag("--json", o->json, "Print JSON: samples, x, y, z (each [min, max])");
   sub->add_flag("--quiet", o->quiet, "No progress on stderr");
-  sub->add_option("--view", o->view, "Also write the point cloud as a 3D page (docs/viewer.md)");
+  sub->add_option("--view", o->view, "Also write the point cloud as a 3D page (docs/viewer.md)")->check(path_given());
   sub->callback([o, &action] { action = [o] { return run(*o); }; });
 }
 

@@ -36,32 +36,23 @@ int main(int argc, char** argv) {
       return kExitBadInput;
     }
   }
-  try {
-    app.parse(argc, argv);
-  } catch (const CLI::CallForHelp& e) {
-    return app.exit(e);
-  } catch (const CLI::CallForAllHelp& e) {
-    return app.exit(e);
-  } catch (const CLI::CallForVersion& e) {
-    return app.exit(e);
-  } catch (const CLI::ParseError& e) {
-    (void)app.exit(e);
-    return kExitBadInput;
-  } catch (const apfstar::InputError& e) {
-    std::cerr << "apfstar: error: " << e.what() << "\n";
-    return kExitBadInput;
-  }
-  try {
+  return run_guarded([&] {
+    try {
+      app.parse(argc, argv);
+    } catch (const CLI::CallForHelp& e) {
+      return app.exit(e);
+    } catch (const CLI::CallForAllHelp& e) {
+      return app.exit(e);
+    } catch (const CLI::CallForVersion& e) {
+      return app.exit(e);
+    } catch (const CLI::ValidationError& e) {
+      // Our checks (path_given, whole_seed): "--OPTION: WHAT", one line in the house style.
+      std::cerr << "apfstar: error: " << e.what() << "\n";
+      return kExitBadInput;
+    } catch (const CLI::ParseError& e) {
+      (void)app.exit(e);
+      return kExitBadInput;
+    }
     return action ? action() : kExitBadInput;
-  } catch (const apfstar::InputError& e) {
-    std::cerr << "apfstar: error: " << e.what() << "\n";
-    return kExitBadInput;
-  } catch (const std::bad_alloc&) {
-    std::cerr << "apfstar: error: out of memory\n";
-    return kExitBadInput;
-  } catch (const std::exception& e) {
-    // A last line of defence: never an abort (docs/errors.md, "Internal errors").
-    std::cerr << "apfstar: error: internal error: " << e.what() << "\n";
-    return kExitBadInput;
-  }
+  });
 }

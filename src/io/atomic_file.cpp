@@ -99,6 +99,11 @@ void write_file_atomically(const std::string& path, const std::string& text) {
 void ensure_directory(const std::string& path) {
   if (path.empty()) return;
   std::error_code ec;
+  if (std::filesystem::is_symlink(std::filesystem::symlink_status(path, ec)) &&
+      !std::filesystem::exists(std::filesystem::status(path, ec))) {
+    throw InputError(path + ": is a symbolic link to '" + std::filesystem::read_symlink(path, ec).string() +
+                     "', which does not exist (a dangling link); remove it or give another output folder");
+  }
   std::filesystem::create_directories(path, ec);
   if (ec || !std::filesystem::is_directory(path)) {
     throw InputError(path + ": cannot create the output folder (" + ec.message() + ")");

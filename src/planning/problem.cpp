@@ -31,15 +31,16 @@ std::string collision_text(const CollisionModel& model, const ClosestPair& p) {
 /// Candidates for a spec, preferred first.
 std::vector<Joints> candidates(const Robot& robot, const ConfigSpec& spec, const Joints& reference) {
   if (spec.kind == ConfigSpec::Kind::kJoints) return {spec.joints};
-  std::vector<Joints> sols;
   if (spec.orientation) {
     Frame pose;
     pose.rotation = spec.orientation->toRotationMatrix();
     pose.origin_m = spec.position_m;
-    sols = solve_pose(robot, pose, reference);
-  } else {
-    sols = solve_position(robot, spec.position_m, reference);
+    std::vector<Joints> sols = solve_pose(robot, pose, reference);
+    // The position may be reachable and the orientation not: say which (E-PRB-07).
+    if (sols.empty()) throw InputError(spec.where + ": " + describe_unreachable_pose(robot, pose, reference));
+    return sols;
   }
+  std::vector<Joints> sols = solve_position(robot, spec.position_m, reference);
   if (sols.empty()) throw InputError(spec.where + ": " + describe_unreachable(robot, spec.position_m));
   return sols;
 }

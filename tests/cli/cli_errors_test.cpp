@@ -134,11 +134,15 @@ std::vector<Case> cases() {
       {"E-PRB-06", {{"s.yaml", text(kStart + "goal: {position: [2, 0, 0.5]}\n")}}, kPlan, 2,
        {"s.yaml: goal \\(line 2\\): position \\(2.000, 0.000, 0.500\\) is [0-9.]+ m from the shoulder, beyond the "
         "arm's reach of [0-9.]+ m"}},
+      {"E-PRB-07", {{"s.yaml", text(kStart + "goal: {position: [0.3, 0, 0.2], orientation: [1, 0, 0, 0]}\n")}}, kPlan, 2,
+       {"s.yaml: goal \\(line 2\\): the orientation cannot be reached at position \\(0.300, 0.000, 0.200\\): .*; the "
+        "nearest orientation reachable there is [0-9.]+ deg away"}},
       // ---- command line
       {"E-CLI-01", {}, "plann {d}/s.yaml", 2, {"^apfstar: error: unknown command 'plann' \\(commands: fk, ik,"}},
       {"E-CLI-02", {{"s.yaml", text(kOk)}}, kPlan + " --bogus", 2, {"The following argument was not expected: --bogus"}, false},
       {"E-CLI-03", {}, "check", 2, {"scenario is required"}, false},
-      {"E-CLI-04", {{"s.yaml", text(kOk)}}, kPlan + " --seed abc", 2, {"Could not convert: --seed = abc"}, false},
+      {"E-CLI-04", {{"s.yaml", text(kOk)}}, kPlan + " --max-iterations abc", 2,
+       {"Could not convert: --max-iterations = abc"}, false},
       {"E-CLI-05", {}, "fk --joints-deg 0,0,0,0,0", 2,
        {"^apfstar: error: --joints-deg: expected 6 comma-separated numbers, got 5 in '0,0,0,0,0'"}},
       {"E-CLI-06", {}, "fk --joints-deg 0,0,x,0,0,0", 2, {"^apfstar: error: --joints-deg: 'x' is not a number"}},
@@ -168,6 +172,14 @@ std::vector<Case> cases() {
       {"E-CLI-19", {{"s.yaml", text(kOk)}}, "bench --planners apf,rrt-fast --count 1 --out {out}", 2,
        {"^apfstar: error: --planners: unknown planner 'rrt-fast' \\(known: "}},
       {"E-CLI-20", {{"s.yaml", text(kOk)}}, kPlan + " --export rapid,gcode", 2, {"^apfstar: error: --export: .*gcode"}},
+      {"E-CLI-21", {{"s.yaml", text(kOk)}}, "plan {d}/s.yaml --no-view --out ''", 2,
+       {"^apfstar: error: --out: the path is empty \\(an unset variable\\?\\); give a file or folder name"}},
+      {"E-CLI-22", {}, "workspace --samples 10 --seed -5 --out {out}", 2,
+       {"^apfstar: error: --seed: must be a whole number between 0 and 18446744073709551615, got '-5'"}},
+      {"E-CLI-23", {}, "bench --planners apf,apf --count 1 --out {out}", 2,
+       {"^apfstar: error: --planners: 'apf' is given twice in 'apf,apf'; name each planner once"}},
+      {"E-CLI-24", {{"s.yaml", text(kOk)}}, kPlan + " --planner ''", 2,
+       {"^apfstar: error: --planner: unknown planner '' \\(known: apf-astar, apf,"}},
       // ---- paths for check --path
       {"E-PATH-01", {{"s.yaml", text(kOk)}, {"p.csv", text("a,b,c\n0,0,0,0,0,0\n")}}, "check {d}/s.yaml --path {d}/p.csv",
        2, {"^apfstar: error: .*p.csv: line 1: expected the header 'q1,q2,q3,q4,q5,q6'"}},
@@ -283,6 +295,19 @@ std::vector<Case> cases() {
       // ---- outputs
       {"E-OUT-01", {{"s.yaml", text(kOk)}, {"file", text("x")}}, "plan {d}/s.yaml --no-view --out {d}/file/sub", 2,
        {"^apfstar: error: .*file/sub: cannot create the output folder"}},
+      {"E-OUT-02", {{"s.yaml", text(kOk)}}, "plan {d}/s.yaml --no-view --out {d}/link", 2,
+       {"^apfstar: error: .*link: is a symbolic link to '.*nowhere', which does not exist \\(a dangling link\\); "
+        "remove it or give another output folder"}},
+      {"E-OUT-03", {{"s.yaml", text(kOk)}}, "view {d}/s.yaml --out {d}", 2, {"^apfstar: error: .*: is a folder, not a file"}},
+      {"E-OUT-04", {{"s.yaml", text(kOk)}}, "view {d}/s.yaml --out {d}/" + std::string(245, 'v') + ".html", 2,
+       {"^apfstar: error: .*v.html: the file name is 250 bytes long, more than the 240 this system allows for an "
+        "output file"}},
+      {"E-OUT-05",
+       {{"r.json", text("{\"path\": [[0,0,0,0,0,0]], \"success\": true, \"scenario\": \"" + std::string(260, 'u') +
+                        ".yaml\"}")}},
+       "view {d}/r.json --out {out}/v.html", 2,
+       {"^apfstar: error: .*r.json: scenario: 'u+.yaml': a file name of 265 bytes, more than the 255 a file name can "
+        "have on this system; give --scenario FILE"}},
       // ---- ran correctly, no path (exit 1)
       {"E-RUN-01", {}, "plan " + exp2 + " --planner apf --no-view --out {d}/run", 1, {}},
       {"E-RUN-02", {{"s.yaml", text(kStart + kGoal + "obstacles:\n  - {center: [0.3624, 0.0925, 0.63], radius: 0.05}\n")},
@@ -308,6 +333,7 @@ TEST_P(Catalogue, ExitStatusMessageAndNothingWritten) {
   for (const auto& [file, content] : c.files) {
     std::ofstream(dir + "/" + file, std::ios::binary) << content();
   }
+  if (c.id == "E-OUT-02") fs::create_symlink(dir + "/nowhere", dir + "/link");  // a dangling link
   const std::string out = dir + "/out";
   std::string args = replace_all(c.args, "{d}", dir);
   args = replace_all(args, "{out}", out);

@@ -98,6 +98,19 @@ class ClosedFormIk {
 /// For a reachable position the sentence says so.
 [[nodiscard]] std::string describe_unreachable(const Robot& robot, const Vec3& position_m);
 
+/// The smallest rotation (degrees) from `flange_pose`'s orientation to one reachable within the
+/// limits at its position, as found: the solve_position solutions, then (closed form) the flange
+/// axis tilted toward 4096 directions, refined by bisection along the best one's arc; an upper
+/// bound of the true distance, within about 1e-4 deg of it along that arc. Infinity when the
+/// position itself is unreachable.
+[[nodiscard]] double nearest_orientation_deg(const Robot& robot, const Frame& flange_pose, const Joints& reference);
+
+/// A sentence saying why a full pose cannot be reached: the position's reason
+/// (describe_unreachable) when the position is out of reach, else that the orientation is not
+/// reachable there and how far (degrees) the nearest reachable orientation is.
+[[nodiscard]] std::string describe_unreachable_pose(const Robot& robot, const Frame& flange_pose,
+                                                    const Joints& reference);
+
 namespace ik_detail {
 /// The atan2 of ClosedFormIk::solve (table reduction + series, branch-free in the angle; within
 /// 3 ulp of std::atan2, tested), exposed for its test.
