@@ -100,7 +100,9 @@ void print_progress(const BenchProgress& p) {
 
 int run(const Options& o) {
   BenchOptions bench;
+  // Every output location is checked before the work (nothing written on bad input).
   check_output_folder(o.out);
+  for (const char* f : {"bench.md", "bench.csv", "bench-runs.csv", "bench.json"}) check_output_file(o.out + "/" + f);
   if (o.planners) bench.planners = parse_planner_list(*o.planners);
   if (o.repeats < 1 || o.repeats > 10000) {
     throw InputError("--repeats: must be between 1 and 10000, got " + std::to_string(o.repeats));

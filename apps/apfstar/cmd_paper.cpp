@@ -122,7 +122,17 @@ int run(const Options& o) {
     PlannerSettings probe;
     apply_planner_setting(probe, "max_iterations", std::to_string(o.max_iterations), "--max-iterations");
   }
+  // Every output location is checked before the work (nothing written on bad input).
   check_output_folder(o.out);
+  std::vector<std::string> folders = {"experiment-1-apf", "experiment-2-apf", "experiment-2-apf-astar", "figures"};
+  for (int k = 1; k <= 10; ++k) {
+    char name[64];
+    std::snprintf(name, sizeof name, "paper-table5-%02d", k);
+    folders.push_back(std::string(name) + "-apf");
+    folders.push_back(std::string(name) + "-apf-astar");
+  }
+  for (const std::string& f : folders) check_output_folder(o.out + "/" + f);
+  for (const char* f : {"paper.md", "paper.json", "experiment-2-view.html"}) check_output_file(o.out + "/" + f);
   const std::string dir = (std::filesystem::path(APFSTAR_SOURCE_DIR) / "scenarios").string() + "/";
   ensure_directory(o.out);
   auto progress = [&](const std::string& what) {

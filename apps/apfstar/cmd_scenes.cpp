@@ -44,9 +44,10 @@ int run(const Options& o) {
   }
   check_output_folder(o.out);
   const std::vector<GeneratedScene> scenes = generate_scenes(kinds, o.count, o.seed);
+  const bool json = o.format == "json";
+  for (const GeneratedScene& s : scenes) check_output_file(o.out + "/" + s.name + (json ? ".json" : ".yaml"));
   ensure_directory(o.out);
   for (const GeneratedScene& s : scenes) {
-    const bool json = o.format == "json";
     write_file_atomically(o.out + "/" + s.name + (json ? ".json" : ".yaml"), json ? scene_json(s) : scene_yaml(s));
   }
   if (!o.quiet) {

@@ -152,6 +152,24 @@ TEST(Hostile, BadSecondOutputFoundAfterTheFirstWereWritten) {
   expect_refused(run_apfstar(plan), "^apfstar: error: .*file: cannot create the output folder \\(a file of that name exists\\)", plan);
 }
 
+// #14.8, the same defect in the commands that write many files: a folder in the place of a later
+// output was found after the long work and the first files were written.
+TEST(Hostile, BlockedLaterOutputFoundAfterTheWork) {
+  const Folder f("later_output");
+  fs::create_directories(f.dir + "/b/bench.json");
+  const std::string bench = "bench --count 1 --kind open --planners apf --quiet --out " + f.dir + "/b";
+  expect_refused(run_apfstar(bench), "^apfstar: error: .*b/bench.json: is a folder, not a file", bench);
+  EXPECT_FALSE(fs::exists(f.dir + "/b/bench.md")) << "bench wrote bench.md before refusing bench.json";
+  fs::create_directories(f.dir + "/p/paper.json");
+  const std::string paper = "paper --quiet --repeats 1 --out " + f.dir + "/p";
+  expect_refused(run_apfstar(paper), "^apfstar: error: .*p/paper.json: is a folder, not a file", paper);
+  EXPECT_FALSE(fs::exists(f.dir + "/p/experiment-1-apf")) << "paper wrote its runs before refusing paper.json";
+  fs::create_directories(f.dir + "/s/open-001.yaml");
+  const std::string scenes = "scenes --count 2 --kind open --out " + f.dir + "/s";
+  expect_refused(run_apfstar(scenes), "^apfstar: error: .*s/open-001.yaml: is a folder, not a file", scenes);
+  EXPECT_FALSE(fs::exists(f.dir + "/s/open-000.yaml")) << "scenes wrote its first file before refusing the second";
+}
+
 // #14.7: a dangling symbolic link as --out gave "File exists".
 TEST(Hostile, DanglingSymlinkOutSaidFileExists) {
   const Folder f("dangling");
