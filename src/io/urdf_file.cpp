@@ -8,6 +8,7 @@
 #include <filesystem>
 #include <map>
 #include <mutex>
+#include <new>
 #include <vector>
 
 #include "apfstar/collision/collision_model.hpp"
@@ -44,6 +45,10 @@ urdf::ModelInterfaceSharedPtr parse_model(const std::string& xml, const std::str
   std::string thrown;
   try {
     model = urdf::parseURDF(xml);
+  } catch (const std::bad_alloc&) {
+    // Out of memory is no fault of the file: exit 3, not "not a valid URDF" (docs/errors.md).
+    console_bridge::restorePreviousOutputHandler();
+    throw;
   } catch (const std::exception& e) {
     thrown = e.what();
   }

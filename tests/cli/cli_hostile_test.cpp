@@ -253,5 +253,41 @@ TEST(Hostile, OutOfMemorySharedExitTwoWithBadInput) {
 #endif
 }
 
+// #14.7, the same in the URDF reader: urdfdom's std::bad_alloc was caught with its other
+// exceptions and reported as "not a valid URDF: std::bad_alloc", exit 2. A URDF of a million
+// links (23 MB, under the 64 MiB limit) under address-space limits from "too small to parse" to
+// "enough": each run is out of memory (exit 3) or the file's real fault (exit 2), never both.
+TEST(Hostile, OutOfMemoryInTheUrdfParserWasReportedAsAnInvalidUrdf) {
+#if defined(__SANITIZE_ADDRESS__)
+  GTEST_SKIP() << "AddressSanitizer reserves more address space than the limit";
+#else
+  if (std::getenv("APFSTAR_WRAPPER") != nullptr) GTEST_SKIP() << "runs under a wrapper already";
+  if (std::system("prlimit --version >/dev/null 2>&1") != 0) GTEST_SKIP() << "no prlimit";
+  const Folder f("oom_urdf");
+  {
+    std::ofstream big(f.dir + "/big.urdf");
+    big << "<?xml version=\"1.0\"?>\n<robot name=\"r\">\n";
+    for (int i = 0; i < 1'000'000; ++i) big << "<link name=\"l" << i << "\"/>\n";
+    big << "</robot>\n";
+  }
+  int out_of_memory = 0;
+  for (const char* limit : {"450000000", "525000000", "600000000", "675000000", "750000000", "1200000000"}) {
+    ::setenv("APFSTAR_WRAPPER", (std::string("prlimit --as=") + limit).c_str(), 1);
+    const auto r = run_apfstar("fk --robot " + f.dir + "/big.urdf --joints-deg 0,0,0,0,0,0");
+    ::unsetenv("APFSTAR_WRAPPER");
+    SCOPED_TRACE(std::string("--as=") + limit + ": " + r.err);
+    EXPECT_EQ(r.err.find("bad_alloc"), std::string::npos);
+    if (r.status == 3) {
+      EXPECT_EQ(r.err.rfind("apfstar: error: out of memory", 0), 0u);
+      ++out_of_memory;
+    } else {
+      EXPECT_EQ(r.status, 2);
+      EXPECT_NE(r.err.find("big.urdf: not a valid URDF: "), std::string::npos);
+    }
+  }
+  EXPECT_GE(out_of_memory, 1) << "no limit was too small: the test shows nothing";
+#endif
+}
+
 }  // namespace
 }  // namespace apfstar
