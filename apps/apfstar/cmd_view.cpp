@@ -108,6 +108,15 @@ void judge_paths(const Scenario& scenario, std::vector<ViewPath>& paths) {
 }
 
 int run(const Options& o) {
+  // Every output location is checked before the work (nothing written on bad input).
+  check_output_file(o.out);
+  if (!o.figures.empty()) {
+    check_output_folder(o.figures);
+    const std::string base = o.figures + "/" + fs::path(o.out).stem().string();
+    for (const char* f : {"-projections.svg", "-joints.svg", "-projections.png", "-joints.png"}) {
+      check_output_file(base + f);
+    }
+  }
   std::optional<Scenario> scenario;
   std::string scenario_file = o.scenario;
   if (!o.scenario.empty()) scenario = load_scenario(o.scenario);
@@ -194,14 +203,17 @@ void add_view(CLI::App& app, Action& action) {
               "reports, overlaid each in its own color; see docs/viewer.md");
   sub->add_option("inputs", o->inputs,
                   "report.json files (each names its scenario), path.csv files, and/or one scenario file")
-      ->required();
-  sub->add_option("--scenario", o->scenario, "The scenario (default: the one embedded in the reports)");
-  sub->add_option("--out", o->out, "The HTML file to write")->capture_default_str();
+      ->required()
+      ->check(path_given());
+  sub->add_option("--scenario", o->scenario, "The scenario (default: the one embedded in the reports)")
+      ->check(path_given());
+  sub->add_option("--out", o->out, "The HTML file to write")->capture_default_str()->check(path_given());
   sub->add_option("--title", o->title, "Page title (default: the scenario's description)");
   sub->add_option("--label", o->labels, "Legend label of each report, in order (repeatable)");
   sub->add_option("--figures", o->figures,
                   "Also write static figures to this folder: OUT-projections.svg, OUT-joints.svg (and PNGs "
-                  "where rsvg-convert is installed)");
+                  "where rsvg-convert is installed)")
+      ->check(path_given());
   sub->callback([o, &action] { action = [o] { return run(*o); }; });
 }
 

@@ -1,5 +1,6 @@
 #include "apfstar/io/report_file.hpp"
 
+#include <climits>
 #include <charconv>
 #include <cmath>
 #include <filesystem>
@@ -185,10 +186,19 @@ Scenario scenario_of_report(const nlohmann::json& report, const std::string& rep
   }
   // A report from before the embedded sources: the file it names.
   const std::string named = text_at(report, "scenario", "(top level)");
+  // A name no file can have would make the file system's calls throw: say so instead.
+  for (const fs::path& part : fs::path(named)) {
+    if (const std::size_t n = part.string().size(); n > NAME_MAX) {
+      throw InputError(report_file + ": scenario: '" + named + "': a file name of " + std::to_string(n) +
+                       " bytes, more than the " + std::to_string(NAME_MAX) +
+                       " a file name can have on this system; give --scenario FILE");
+    }
+  }
   std::string file = named;
-  if (!fs::path(named).is_absolute() && !fs::exists(named)) {
+  std::error_code ec;
+  if (!fs::path(named).is_absolute() && !fs::exists(named, ec)) {
     const fs::path beside = fs::path(report_file).parent_path() / named;
-    if (fs::exists(beside)) file = beside.string();
+    if (fs::exists(beside, ec)) file = beside.string();
   }
   try {
     return load_scenario(file);
