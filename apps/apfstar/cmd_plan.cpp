@@ -89,6 +89,11 @@ int run(const Options& o) {
     apply_planner_setting(ps, kv.substr(0, eq), kv.substr(eq + 1), "--set " + kv.substr(0, eq));
   }
   const Problem problem = resolve_problem(scenario);
+  // The trajectory's sample count is capped (docs/errors.md, E-LIM-13); any path takes at least
+  // this long, so a count past the cap is refused before planning, not after.
+  check_trajectory_samples(min_duration_s(joint_limits(problem.model->robot(), ps.speed_scale), problem.start,
+                                          problem.goal),
+                           ps.sample_rate_hz, /*at_least=*/true);
   const PlanResult result = plan(problem);
   const PathMetrics raw_metrics = measure_path(*problem.model, result.path, problem.goal_position_m);
   const FinalPath final = final_path(problem, result, raw_metrics, o.raw);

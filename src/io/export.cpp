@@ -36,6 +36,16 @@ void append_number(std::string& out, double v) {
 
 std::string trim(const std::string& s) { return std::string(io::trimmed(s)); }
 
+/// A JSON value's type as a message names it: "a string", "a number", ...
+std::string json_type_name(const nlohmann::json& v) {
+  if (v.is_string()) return "a string";
+  if (v.is_number()) return "a number";
+  if (v.is_null()) return "null";
+  if (v.is_array()) return "a list";
+  if (v.is_object()) return "an object";
+  return std::string("a ") + v.type_name();
+}
+
 /// The joint value in degrees as written: fixed decimals, no negative zero.
 std::string degrees_text(double q_rad, int decimals) {
   char buf[64];
@@ -170,7 +180,7 @@ nlohmann::json joint_trajectory_json(std::span<const TrajectoryState> samples, c
 JointTrajectoryFile read_joint_trajectory_json(const std::string& text, const std::string& name) {
   nlohmann::json j;
   try {
-    j = nlohmann::json::parse(text);
+    j = io::parse_json_unique_keys(text, name);
   } catch (const nlohmann::json::exception& e) {
     throw InputError(name + ": not JSON: " + e.what());
   }
@@ -534,14 +544,17 @@ PlanReport read_plan_report(const std::string& file) {
   const std::string text = io::read_text_file(file);
   nlohmann::json j;
   try {
-    j = nlohmann::json::parse(text);
+    j = io::parse_json_unique_keys(text, file);
   } catch (const nlohmann::json::exception&) {
     throw InputError(file + ": not a report.json (not JSON)");
   }
   if (!j.is_object() || !j.contains("path") || !j.contains("success")) {
     throw InputError(file + ": not a report.json (expected an object with 'path' and 'success')");
   }
-  if (!j["success"].is_boolean() || !j["success"].get<bool>()) {
+  if (!j["success"].is_boolean()) {
+    throw InputError(file + ": success must be true or false, got " + json_type_name(j["success"]));
+  }
+  if (!j["success"].get<bool>()) {
     throw InputError(file +
                      ": success is false: the plan did not reach the goal, nothing to export");
   }

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <map>
 #include <optional>
+#include <sstream>
 
 #include "apfstar/io/urdf_file.hpp"
 #include "robot_fields.hpp"
@@ -34,11 +35,13 @@ std::array<double, 2> limits(const Field& f) {
   return {v[0], v[1]};
 }
 
-/// A positive rate given in degrees (deg_key) or radians (rad_key), at most one of them.
-double rate(const Field& f, const std::string& deg_key, const std::string& rad_key, double fallback) {
+/// A positive rate given in degrees (deg_key) or radians (rad_key), at most one of them, within
+/// [lo, hi] (rad/s or rad/s^2; docs/file-formats.md).
+double rate(const Field& f, const std::string& deg_key, const std::string& rad_key, double fallback,
+            double lo, double hi, const char* per) {
   if (f.has(deg_key) && f.has(rad_key)) f.fail("give either '" + rad_key + "' or '" + deg_key + "', not both");
-  if (f.has(deg_key)) return deg_to_rad(f[deg_key].positive());
-  if (f.has(rad_key)) return f[rad_key].positive();
+  if (f.has(deg_key)) return io::rate_in_range(f[deg_key], true, lo, hi, per);
+  if (f.has(rad_key)) return io::rate_in_range(f[rad_key], false, lo, hi, per);
   return fallback;
 }
 
@@ -67,15 +70,17 @@ Robot parse_robot(const std::string& text, const std::string& name) {
                  "max_acceleration"});
     DhJoint& out = r.joints[i];
     out.name = j.has("name") ? j["name"].text() : "joint_" + std::to_string(i + 1);
-    out.d_m = j["d"].number();
-    out.a_m = j["a"].number();
+    out.d_m = j["d"].length_m();
+    out.a_m = j["a"].length_m();
     out.alpha_rad = angle(j, "alpha", std::nullopt);
     out.offset_rad = angle(j, "offset", 0.0);
     const auto lim = limits(j);
     out.min_rad = lim[0];
     out.max_rad = lim[1];
-    out.max_velocity_rad_s = rate(j, "max_velocity_deg_s", "max_velocity", deg_to_rad(180.0));
-    out.max_acceleration_rad_s2 = rate(j, "max_acceleration_deg_s2", "max_acceleration", deg_to_rad(720.0));
+    out.max_velocity_rad_s = rate(j, "max_velocity_deg_s", "max_velocity", deg_to_rad(180.0),
+                                  io::kMinVelocityRadS, io::kMaxVelocityRadS, "/s");
+    out.max_acceleration_rad_s2 = rate(j, "max_acceleration_deg_s2", "max_acceleration", deg_to_rad(720.0),
+                                       io::kMinAccelerationRadS2, io::kMaxAccelerationRadS2, "/s^2");
   }
   if (root.has("capsules")) io::read_capsules(root["capsules"], r);
   r.base_column = root.has("base_column") ? io::read_base_column(root["base_column"]) : io::default_base_column();
@@ -86,14 +91,26 @@ Robot parse_robot(const std::string& text, const std::string& name) {
 
 namespace io {
 
+double rate_in_range(const Field& f, bool degrees, double lo, double hi, const char* per) {
+  const double given = f.positive();
+  const double v = degrees ? deg_to_rad(given) : given;
+  if (v < lo || v > hi) {
+    std::ostringstream m;
+    m << "must be between " << (degrees ? rad_to_deg(lo) : lo) << " and " << (degrees ? rad_to_deg(hi) : hi)
+      << (degrees ? " deg" : " rad") << per << ", got " << given;
+    f.fail(m.str());
+  }
+  return v;
+}
+
 LinkCapsule read_capsule(const Field& f, int max_frame) {
   f.only_keys({"name", "frame", "from", "to", "radius"});
   LinkCapsule c;
   c.name = f.has("name") ? f["name"].text() : std::string();
   c.frame = f.has("frame") ? f["frame"].integer(0, max_frame) : 0;
-  c.start_m = f["from"].vec3();
-  c.end_m = f["to"].vec3();
-  c.radius_m = f["radius"].positive();
+  c.start_m = f["from"].point_m();
+  c.end_m = f["to"].point_m();
+  c.radius_m = f["radius"].positive_length_m();
   return c;
 }
 

@@ -16,6 +16,8 @@ using io::Field;
 
 constexpr std::size_t kMaxObstacles = 10000;
 constexpr std::size_t kMaxPointsPerObstacle = 100'000;
+/// How far from 1 a quaternion's length may be (rounding of printed values), else it is refused.
+constexpr double kQuaternionUnitTolerance = 1e-6;
 
 ConfigSpec config(const Field& f) {
   f.only_keys({"joints", "joints_deg", "position", "orientation"});
@@ -30,11 +32,20 @@ ConfigSpec config(const Field& f) {
     c.joints = f["joints_deg"].vector<kDof>() * (kPi / 180.0);
   } else {
     c.kind = ConfigSpec::Kind::kPosition;
-    c.position_m = f["position"].vec3();
+    c.position_m = f["position"].point_m();
     if (f.has("orientation")) {
       const Field o = f["orientation"];
       const auto q = o.vector<4>();
       if (q.norm() < 1e-9) o.fail("the quaternion [w, x, y, z] has zero length");
+      // A quaternion far from unit length is a mistake (a typo, or an axis given as the
+      // quaternion), not something to normalise silently.
+      if (std::fabs(q.norm() - 1.0) > kQuaternionUnitTolerance) {
+        std::ostringstream m;
+        m.precision(9);
+        m << "the quaternion [w, x, y, z] has length " << q.norm()
+          << ", not 1: give a unit quaternion (within 1e-6)";
+        o.fail(m.str());
+      }
       c.orientation = Eigen::Quaterniond(q[0], q[1], q[2], q[3]).normalized();
     }
   }
@@ -47,7 +58,7 @@ Sphere obstacle(const Field& f) {
     f.only_keys({"box", "name"});
     const Field b = f["box"];
     b.only_keys({"min", "max"});
-    const Box box{b["min"].vec3(), b["max"].vec3()};
+    const Box box{b["min"].point_m(), b["max"].point_m()};
     for (int a = 0; a < 3; ++a) {
       if (box.min_m[a] > box.max_m[a]) {
         b.fail(std::string("min > max on the ") + "xyz"[a] + " axis (" + std::to_string(box.min_m[a]) +
@@ -66,21 +77,21 @@ Sphere obstacle(const Field& f) {
     if (n > kMaxPointsPerObstacle) p.fail("more than " + std::to_string(kMaxPointsPerObstacle) + " points");
     std::vector<Vec3> pts;
     pts.reserve(n);
-    for (std::size_t i = 0; i < n; ++i) pts.push_back(p.at(i).vec3());
+    for (std::size_t i = 0; i < n; ++i) pts.push_back(p.at(i).point_m());
     const Sphere s = minimal_enclosing_sphere(pts);
     if (!(s.radius_m > 0)) p.fail("the points are all the same: a sphere of radius 0");
     return s;
   }
   f.only_keys({"center", "radius", "name"});
-  return Sphere{f["center"].vec3(), f["radius"].positive()};
+  return Sphere{f["center"].point_m(), f["radius"].positive_length_m()};
 }
 
 ToolCapsule tool(const Field& f) {
   f.only_keys({"length", "radius", "offset"});
   ToolCapsule t;
-  t.length_m = f["length"].positive();
-  t.radius_m = f["radius"].positive();
-  t.offset_m = f.has("offset") ? f["offset"].number() : 0.0;
+  t.length_m = f["length"].positive_length_m();
+  t.radius_m = f["radius"].positive_length_m();
+  t.offset_m = f.has("offset") ? f["offset"].length_m() : 0.0;
   return t;
 }
 

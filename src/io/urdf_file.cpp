@@ -8,6 +8,7 @@
 #include <filesystem>
 #include <map>
 #include <mutex>
+#include <sstream>
 #include <vector>
 
 #include "apfstar/collision/collision_model.hpp"
@@ -137,6 +138,12 @@ void read_revolute(const urdf::Joint& j, const Frame& origin, const Reporter& re
   }
   if (!std::isfinite(l.velocity) || !(l.velocity > 0)) {
     report.fail(element + " <limit>", "velocity must be a positive number (rad/s)");
+  }
+  if (l.velocity < io::kMinVelocityRadS || l.velocity > io::kMaxVelocityRadS) {
+    std::ostringstream m;
+    m << "velocity must be between " << io::kMinVelocityRadS << " and " << io::kMaxVelocityRadS
+      << " rad/s, got " << l.velocity;
+    report.fail(element + " <limit>", m.str());
   }
   out.origin = origin;
   out.axis = axis.normalized();
@@ -385,7 +392,8 @@ Robot parse(const std::string& xml, const std::string& name,
       const std::vector<double> v = f.numbers(kDof);
       for (int i = 0; i < kDof; ++i) {
         if (!(v[i] > 0)) f.fail("accelerations must be positive");
-        r.joints[i].max_acceleration_rad_s2 = deg ? deg_to_rad(v[i]) : v[i];
+        r.joints[i].max_acceleration_rad_s2 = io::rate_in_range(
+            f.at(static_cast<std::size_t>(i)), deg, io::kMinAccelerationRadS2, io::kMaxAccelerationRadS2, "/s^2");
       }
     }
     if (yaml_pairs) io::read_self_collision((*yaml)["self_collision"], r);

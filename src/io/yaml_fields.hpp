@@ -4,6 +4,8 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include <nlohmann/json.hpp>
+
 #include <initializer_list>
 #include <string>
 #include <vector>
@@ -35,8 +37,14 @@ class Field {
   /// A mapping's key as text; a key that is itself a list or mapping is an error.
   [[nodiscard]] std::string key_text(const YAML::Node& key) const;
 
-  [[nodiscard]] double number() const;  ///< finite number
+  [[nodiscard]] double number() const;  ///< finite number (0 or normal: subnormals are refused)
   [[nodiscard]] double positive() const;
+  /// A coordinate or signed length in metres: a number within +-kMaxCellLengthM.
+  [[nodiscard]] double length_m() const;
+  /// A positive length or radius in metres, at most kMaxCellLengthM.
+  [[nodiscard]] double positive_length_m() const;
+  /// A point in metres: 3 numbers, each within +-kMaxCellLengthM.
+  [[nodiscard]] Vec3 point_m() const;
   [[nodiscard]] int integer(int min_value, int max_value) const;
   [[nodiscard]] bool boolean() const;
   [[nodiscard]] std::string text() const;
@@ -67,6 +75,10 @@ auto guard_yaml(const std::string& name, F&& read) -> decltype(read()) {
   }
 }
 
+/// The largest coordinate, length or radius (m) a scenario or robot file may give: far beyond any
+/// robot cell, and small enough that squared distances never overflow (docs/file-formats.md).
+inline constexpr double kMaxCellLengthM = 1000.0;
+
 /// Largest file any reader accepts (checked before reading, and while reading a pipe).
 inline constexpr std::size_t kMaxInputFileBytes = std::size_t{64} << 20;
 /// Largest YAML or JSON text parsed (yaml-cpp holds ~90 bytes per byte of text).
@@ -76,6 +88,10 @@ inline constexpr std::size_t kMaxYamlBytes = std::size_t{16} << 20;
 [[nodiscard]] std::string read_text_file(const std::string& file);
 /// Parses a whole YAML (or JSON) file; unreadable or malformed files raise InputError.
 [[nodiscard]] Field load_yaml_file(const std::string& file);
+/// Parses YAML (or JSON) text; a key given twice in any mapping is an error naming it and its line.
 [[nodiscard]] Field parse_yaml_text(const std::string& text, const std::string& name);
+/// Parses JSON text with nlohmann-json, refusing a key given twice in any object (InputError
+/// naming the key path and its line). Syntax errors raise nlohmann::json::parse_error.
+[[nodiscard]] nlohmann::json parse_json_unique_keys(const std::string& text, const std::string& name);
 
 }  // namespace apfstar::io

@@ -4,8 +4,11 @@
 #include <array>
 #include <cmath>
 #include <limits>
+#include <sstream>
 #include <stdexcept>
 #include <tuple>
+
+#include "apfstar/core/error.hpp"
 
 namespace apfstar {
 namespace {
@@ -149,6 +152,34 @@ double max_x(std::span<const Halfplane> hs) {
 
 }  // namespace
 
+double trajectory_sample_count(double duration_s, double rate_hz) {
+  if (!(duration_s > 0.0)) return 1.0;
+  return std::ceil(std::max(0.0, (duration_s - 1e-12) * rate_hz)) + 1.0;
+}
+
+void check_trajectory_samples(double duration_s, double rate_hz, bool at_least) {
+  const double n = trajectory_sample_count(duration_s, rate_hz);
+  if (n <= kMaxTrajectorySamples) return;
+  std::ostringstream m;
+  m.precision(3);
+  m << "the trajectory would have " << (at_least ? "at least " : "") << n << " samples (" << duration_s << " s at "
+    << rate_hz << " Hz), more than the limit of " << static_cast<long long>(kMaxTrajectorySamples)
+    << ": raise the speed scale (--speed) or lower the sample rate (--rate-hz)";
+  throw InputError(m.str());
+}
+
+double min_duration_s(const JointLimits& limits, const Joints& from, const Joints& to) {
+  double t = 0.0;
+  for (int j = 0; j < kDof; ++j) {
+    const double d = std::fabs(to[j] - from[j]), v = limits.velocity_rad_s[j],
+                 a = limits.acceleration_rad_s2[j];
+    if (!(d > 0.0) || !(v > 0.0) || !(a > 0.0)) continue;
+    // Rest to rest: a triangle (2 sqrt(d / a)) when the speed limit is not reached, else a trapezoid.
+    t = std::max(t, d <= v * v / a ? 2.0 * std::sqrt(d / a) : d / v + v / a);
+  }
+  return t;
+}
+
 JointLimits joint_limits(const Robot& robot, double speed_scale) {
   if (!(speed_scale > 0.0 && speed_scale <= 1.0)) {
     throw std::invalid_argument("joint_limits: the speed scale must be in (0, 1]");
@@ -196,8 +227,10 @@ TrajectoryState Trajectory::at(double t_s) const {
 std::vector<TrajectoryState> Trajectory::sample(double rate_hz) const {
   if (!(rate_hz > 0.0))
     throw std::invalid_argument("Trajectory::sample: the rate must be positive");
-  std::vector<TrajectoryState> out;
   const double T = duration_s();
+  check_trajectory_samples(T, rate_hz);
+  std::vector<TrajectoryState> out;
+  out.reserve(static_cast<std::size_t>(trajectory_sample_count(T, rate_hz)));
   for (std::int64_t k = 0;; ++k) {
     const double t = static_cast<double>(k) / rate_hz;
     if (!(t < T - 1e-12) && k > 0) break;
@@ -221,19 +254,34 @@ Trajectory time_parameterize(const BlendedPath& path, const JointLimits& limits,
       throw std::invalid_argument("time_parameterize: limits must be positive");
   }
 
-  // The grid, with each arc interval's bounds of q' and q''.
+  // The grid, with each arc interval's bounds of q' and q''. A line needs one interval: its
+  // constraints do not depend on x, so the controllable sets at its ends are exact and the motion
+  // between them is bang-bang (the knots below). Its size is counted first (as a double: it must
+  // not overflow) and refused past the cap before anything is allocated.
+  const auto& pieces = path.pieces();
+  auto intervals_of = [&](const PathPiece& p) {
+    if (!(p.length > 0.0)) return 0.0;
+    if (p.kind != PathPiece::Kind::kArc) return 1.0;
+    return std::max({1.0, std::ceil(p.length / h), std::ceil(p.angle() / arc_step)});
+  };
+  double grid = 0.0;
+  for (const PathPiece& p : pieces) grid += intervals_of(p);
+  if (grid > kMaxTrajectoryGridIntervals) {
+    std::ostringstream m;
+    m.precision(3);
+    m << "the trajectory's grid would have " << grid << " intervals, more than the limit of "
+      << static_cast<long long>(kMaxTrajectoryGridIntervals)
+      << ": lower the blend deviation (blend_deviation_deg) or give a shorter path";
+    throw InputError(m.str());
+  }
   std::vector<Interval> intervals;
   std::vector<ArcBounds> arcs;
-  const auto& pieces = path.pieces();
+  intervals.reserve(static_cast<std::size_t>(grid));
   for (std::size_t pi = 0; pi < pieces.size(); ++pi) {
     const PathPiece& p = pieces[pi];
     if (!(p.length > 0.0)) continue;
     const bool arc = p.kind == PathPiece::Kind::kArc;
-    // A line needs one interval: its constraints do not depend on x, so the controllable sets
-    // at its ends are exact and the motion between them is bang-bang (the knots below).
-    const int n = arc ? std::max({1, static_cast<int>(std::ceil(p.length / h)),
-                                  static_cast<int>(std::ceil(p.angle() / arc_step))})
-                      : 1;
+    const int n = static_cast<int>(intervals_of(p));
     double c0 = 1.0, s0 = 0.0;  // cos and sin of the interval's start angle (arcs)
     for (int k = 0; k < n; ++k) {
       Interval in;
@@ -388,6 +436,10 @@ Trajectory time_parameterize(const BlendedPath& path, const JointLimits& limits,
 
 TimedPath plan_trajectory(const CollisionModel& model, std::span<const Joints> path,
                           const TimingSettings& settings) {
+  if (path.size() > kMaxTrajectoryWaypoints) {
+    throw InputError("the path has " + std::to_string(path.size()) + " waypoints, more than the limit of " +
+                     std::to_string(kMaxTrajectoryWaypoints) + " for a timed trajectory");
+  }
   const BlendedPath merged(path, {});
   const std::vector<Joints>& poly = merged.polyline();
   std::vector<double> delta(poly.size() >= 2 ? poly.size() - 2 : 0, 0.0);

@@ -56,6 +56,21 @@ std::function<std::string()> shipped_urdf_with(std::string from, std::string to)
   };
 }
 
+/// robots/irb120.yaml with the first `from` replaced by `to` (unchanged, the case fails).
+std::function<std::string()> shipped_robot_with(std::string from, std::string to) {
+  return [from = std::move(from), to = std::move(to)] {
+    std::string s = test::slurp(test::source_path("robots/irb120.yaml"));
+    const auto at = s.find(from);
+    if (at != std::string::npos) s.replace(at, from.size(), to);
+    return s;
+  };
+}
+
+/// A report of a short certified motion in kOk's scenario (s.yaml beside it), as `plan` writes.
+const std::string kSmallReport =
+    "{\"path\": [[0,0,0,0,0,0], [-0.5,0,0,0,0,0]], \"success\": true, \"scenario\": \"s.yaml\", \"trajectory\": "
+    "{\"speed_scale\": 0.25, \"sample_rate_hz\": 250, \"blend_deviation_rad\": 0, \"blend_clearance_m\": 0}}";
+
 std::string csv_rows(std::size_t rows, const std::string& row) {
   std::string s = "q1,q2,q3,q4,q5,q6\n";
   s.reserve(s.size() + rows * row.size());
@@ -76,6 +91,11 @@ std::vector<Case> cases() {
       {"E-FILE-04", {{"s.yaml", text("- just\n- a list\n")}}, kPlan, 2,
        {"s.yaml: \\(top level\\) \\(line 1\\): expected a mapping at the top level"}},
       {"E-FILE-05", {{"s.yaml", text("")}}, kPlan, 2, {"s.yaml: .*expected a mapping at the top level"}},
+      {"E-FILE-06", {{"s.yaml", scenario("obstacles:\n  - {center: [0.5, 0.3, 0.5], radius: 0.08, radius: 0.5}\n")}},
+       kPlan, 2, {"s.yaml: obstacles\\[0\\].radius \\(line 4\\): the key 'radius' is given twice \\(first on line 4\\)"}},
+      {"E-FILE-07", {{"r.json", text("{\"path\": [[0,0,0,0,0,0]],\n \"success\": false,\n \"success\": true}")}},
+       "export {d}/r.json --format rapid --out {out}/p.mod", 2,
+       {"^apfstar: error: .*r.json: success \\(line 3\\): the key 'success' is given twice \\(first on line 2\\)"}},
       // ---- scenario keys and values
       {"E-SCN-01", {{"s.yaml", text(kOk + "obstacle: []\n")}}, kPlan, 2,
        {"s.yaml: obstacle \\(line 5\\): unknown key 'obstacle' \\(allowed: robot, start, goal, obstacles,"}},
@@ -118,6 +138,14 @@ std::vector<Case> cases() {
        {"s.yaml: robot \\(line 1\\): cannot load the robot: .*absent-robot.yaml"}},
       {"E-SCN-21", {{"s.yaml", text("start: {joints_deg: [0, 0, 0, 0, 0, 0]}\ngoal: {joints_deg: [0, 0, 0, 0, 0, 0], joints: [0, 0, 0, 0, 0, 0]}\n")}},
        kPlan, 2, {"s.yaml: goal \\(line 2\\): give exactly one of"}},
+      {"E-SCN-22", {{"s.yaml", scenario("obstacles:\n  - {center: [-1e160, 0, 0], radius: 1e160}\n")}}, kPlan, 2,
+       {"s.yaml: obstacles\\[0\\].center\\[0\\] \\(line 4\\): -1e\\+160 m is beyond the bound of 1000 m on "
+        "coordinates and lengths"}},
+      {"E-SCN-23", {{"s.yaml", text(kStart + "goal: {position: [0.3, 0, 0.5], orientation: [1, 0, 0, 1]}\n")}}, kPlan,
+       2, {"s.yaml: goal.orientation \\(line 2\\): the quaternion \\[w, x, y, z\\] has length 1.41421356, not 1"}},
+      {"E-SCN-24", {{"s.yaml", text("start: {joints_deg: [0, 1e-320, 0, 0, 0, 0]}\n" + kGoal)}}, kPlan, 2,
+       {"s.yaml: start.joints_deg\\[1\\] \\(line 1\\): '1e-320' is too small \\(below 2.2e-308: subnormal\\); use 0 "
+        "or a normal number"}},
       // ---- the problem: limits, collisions, reach
       {"E-PRB-01", {{"s.yaml", text("start: {joints_deg: [0, 150, 0, 0, 0, 0]}\n" + kGoal)}}, kPlan, 2,
        {"s.yaml: start \\(line 1\\): the start joint 2 = 150 deg is outside its limits \\[-110, 110\\] deg"}},
@@ -225,6 +253,15 @@ std::vector<Case> cases() {
                                                  R"(lower="1.9198621771937625" upper="-1.9198621771937625")")}},
        "fk --robot {d}/r.urdf --joints-deg 0,0,0,0,0,0", 2,
        {"^apfstar: error: .*r.urdf: joint 'joint_2' <limit>: lower must be below upper"}},
+      {"E-ROB-09", {{"r.yaml", shipped_robot_with("max_acceleration_deg_s2: 1000", "max_acceleration_deg_s2: 1e-300")}},
+       "fk --robot {d}/r.yaml --joints-deg 0,0,0,0,0,0", 2,
+       {"^apfstar: error: .*r.yaml: joints\\[0\\].max_acceleration_deg_s2 \\(line [0-9]+\\): must be between 0.572958 "
+        "and 57295.8 deg/s\\^2, got 1e-300"}},
+      {"E-ROB-10", {{"r.yaml", shipped_robot_with("d: 0.290", "d: 1e100")}}, "fk --robot {d}/r.yaml --joints-deg 0,0,0,0,0,0",
+       2, {"^apfstar: error: .*r.yaml: joints\\[0\\].d \\(line [0-9]+\\): 1e\\+100 m is beyond the bound of 1000 m"}},
+      {"E-ROB-11", {{"r.urdf", shipped_urdf_with(R"(velocity="4.363323129985824")", R"(velocity="1e-300")")}},
+       "fk --robot {d}/r.urdf --joints-deg 0,0,0,0,0,0", 2,
+       {"^apfstar: error: .*r.urdf: joint 'joint_1' <limit>: velocity must be between 0.01 and 100 rad/s, got 1e-300"}},
       // ---- export
       {"E-EXP-01", {{"r.json", text("{\"path\": [[0,0,0,0,0,0]], \"success\": true, \"scenario\": \"x\"}")}},
        "export {d}/r.json --format rapid --out {out}/p.mod", 2, {"^apfstar: error: .*r.json: no 'trajectory' object"}},
@@ -245,6 +282,9 @@ std::vector<Case> cases() {
        "export {d}/r.json --format rapid --out {out}/p.mod", 2,
        {"^apfstar: error: absent-scenario.yaml: cannot open the file for reading \\(the report's scenario; give it "
         "with --scenario\\)"}},
+      {"E-EXP-07", {{"r.json", text("{\"path\": [[0,0,0,0,0,0]], \"success\": \"yes\"}")}},
+       "export {d}/r.json --format rapid --out {out}/p.mod", 2,
+       {"^apfstar: error: .*r.json: success must be true or false, got a string"}},
       // ---- absurd sizes, refused up front
       {"E-LIM-01", {{"s.yaml", [] { return std::string((64u << 20) + 1, '#'); }}}, kPlan, 2,
        {"^apfstar: error: .*s.yaml: the file is 64 MiB, more than the limit of 64 MiB for an input file"}},
@@ -280,6 +320,10 @@ std::vector<Case> cases() {
        {"^apfstar: error: --repeats: must be between 1 and 10000, got 1000000"}},
       {"E-LIM-12", {}, "bench --count 1 --time-limit-s 1e9 --out {out}", 2,
        {"^apfstar: error: --time-limit-s: must be in \\(0, 86400\\], got 1e\\+09"}},
+      {"E-LIM-13", {{"s.yaml", text(kOk)}, {"r.json", text(kSmallReport)}},
+       "export {d}/r.json --format trajectory-csv --speed 0.001 --rate-hz 100000 --out {out}/t.csv", 2,
+       {"^apfstar: error: the trajectory would have [0-9.e+]+ samples \\([0-9.e+]+ s at 1e\\+05 Hz\\), more than the "
+        "limit of 1000000: raise the speed scale \\(--speed\\) or lower the sample rate \\(--rate-hz\\)"}},
       // ---- outputs
       {"E-OUT-01", {{"s.yaml", text(kOk)}, {"file", text("x")}}, "plan {d}/s.yaml --no-view --out {d}/file/sub", 2,
        {"^apfstar: error: .*file/sub: cannot create the output folder"}},

@@ -318,7 +318,14 @@ INSTANTIATE_TEST_SUITE_P(
         BadPlan{"speed_text", "", "--speed fast", "--speed: 'fast' is not a number"},
         BadPlan{"rate_zero", "", "--rate-hz 0", "--rate-hz: must be between 1 and"},
         BadPlan{"smoothing", "", "--set smoothing_deviation_deg=-1", "smoothing_deviation_deg: must be between 0 and 90"},
-        BadPlan{"export", "", "--export rapid,csv", "--export: unknown format 'csv' (formats: rapid, trajectory-csv, trajectory-json)"}),
+        BadPlan{"export", "", "--export rapid,csv", "--export: unknown format 'csv' (formats: rapid, trajectory-csv, trajectory-json)"},
+        // Issue #14: a trajectory of 10^7 samples and more was sampled without a cap; refused
+        // before planning, from the start-to-goal motion alone.
+        BadPlan{"TrajectorySamplesPastTheCapAreRefusedBeforePlanning", "", "--speed 0.001 --rate-hz 100000",
+                "the trajectory would have at least "},
+        BadPlan{"TrajectorySamplesPastTheCapAreRefusedForSetToo", "",
+                "--set speed_scale=0.001 --set sample_rate_hz=100000",
+                "more than the limit of 1000000: raise the speed scale (--speed) or lower the sample rate (--rate-hz)"}),
     [](const ::testing::TestParamInfo<BadPlan>& p) { return std::string(p.param.name); });
 
 TEST(CliPlan, MissingScenarioFileIsExitTwo) {

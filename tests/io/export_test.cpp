@@ -4,6 +4,8 @@
 
 #include <gtest/gtest.h>
 
+#include <fstream>
+
 #include "apfstar/core/error.hpp"
 #include "apfstar/io/scenario_file.hpp"
 #include "apfstar/planning/planner.hpp"
@@ -269,6 +271,42 @@ TEST(ExportFormats, ListsAreParsedStrictly) {
   EXPECT_STREQ(export_file_name(ExportFormat::kRapid), "program.mod");
   EXPECT_STREQ(export_file_name(ExportFormat::kTrajectoryCsv), "trajectory.csv");
   EXPECT_STREQ(export_file_name(ExportFormat::kTrajectoryJson), "trajectory.json");
+}
+
+std::string report_error(const std::string& json) {
+  const std::string file = test::temp_dir("export_report") + "/r.json";
+  std::ofstream(file) << json;
+  return error_of([&] { (void)read_plan_report(file); });
+}
+
+// Issue #14: a report with "success": "yes" was reported as "success is false".
+TEST(PlanReport, SuccessOfTheWrongTypeSaysSo) {
+  EXPECT_NE(report_error(R"({"path": [[0,0,0,0,0,0]], "success": "yes"})")
+                .find("r.json: success must be true or false, got a string"),
+            std::string::npos);
+  EXPECT_NE(report_error(R"({"path": [[0,0,0,0,0,0]], "success": 1})")
+                .find("r.json: success must be true or false, got a number"),
+            std::string::npos);
+  EXPECT_NE(report_error(R"({"path": [[0,0,0,0,0,0]], "success": false})").find("r.json: success is false"),
+            std::string::npos);
+}
+
+// Issue #14: nlohmann-json keeps the last of two equal keys, yaml-cpp the first: the report's
+// "success" and its path could be read from different entries.
+TEST(PlanReport, DuplicateKeyIsAnErrorNamingTheKeyAndItsLine) {
+  EXPECT_NE(report_error("{\"path\": [[0,0,0,0,0,0]],\n \"success\": false,\n \"success\": true}")
+                .find("r.json: success (line 3): the key 'success' is given twice (first on line 2)"),
+            std::string::npos);
+  EXPECT_NE(report_error("{\"path\": [[0,0,0,0,0,0]], \"success\": true,\n \"trajectory\": {\"speed_scale\": 1,\n"
+                         "  \"speed_scale\": 0.5}}")
+                .find("r.json: trajectory.speed_scale (line 3): the key 'speed_scale' is given twice (first on line 2)"),
+            std::string::npos);
+  EXPECT_EQ(error_of([] {
+              (void)read_joint_trajectory_json(R"({"joint_names": [], "points": [{"positions": 1, "positions": 2}]})",
+                                               "t.json");
+            }),
+            "t.json: points[0].positions (line 1): the key 'positions' is given twice (first on line 1); give each "
+            "key once");
 }
 
 }  // namespace

@@ -111,5 +111,38 @@ TEST(RobotFile, RegressionFuzzListAsAMappingKeyIsAnInputError) {
   }
 }
 
+// Issue #14: a key given twice kept its first value, where other YAML tools take the last.
+TEST(RobotFile, DuplicateKeyIsAnErrorNotTheFirstValueWinning) {
+  const std::string e = error_of(six_joints("{d: 0, a: 0.1, a: 0.5, alpha_deg: 0, limits_deg: [-90, 90]}"));
+  EXPECT_EQ(e, "bad.yaml: joints[0].a (line 2): the key 'a' is given twice (first on line 2); give each key once");
+}
+
+// Issue #14: max_acceleration_deg_s2: 1e-300 was accepted, and `plan` then hung on an endless
+// trajectory; the rates have a documented range (docs/file-formats.md).
+TEST(RobotFile, AbsurdRatesAreRefusedWithTheirRange) {
+  const std::string slow =
+      error_of(six_joints("{d: 0, a: 0.1, alpha_deg: 0, limits_deg: [-90, 90], max_acceleration_deg_s2: 1e-300}"));
+  EXPECT_EQ(slow,
+            "bad.yaml: joints[0].max_acceleration_deg_s2 (line 2): must be between 0.572958 and 57295.8 deg/s^2, "
+            "got 1e-300");
+  const std::string fast =
+      error_of(six_joints("{d: 0, a: 0.1, alpha_deg: 0, limits_deg: [-90, 90], max_velocity: 1e9}"));
+  EXPECT_EQ(fast, "bad.yaml: joints[0].max_velocity (line 2): must be between 0.01 and 100 rad/s, got 1e+09");
+  // The ends of the range are accepted.
+  EXPECT_EQ(error_of(six_joints("{d: 0, a: 0.1, alpha_deg: 0, limits_deg: [-90, 90], max_velocity: 100, "
+                                "max_acceleration: 0.01}")),
+            "(no error)");
+}
+
+// Issue #14: a length of 1e160 m made squared distances overflow, switching collision checks off.
+TEST(RobotFile, LengthsBeyondARobotCellAreRefused) {
+  EXPECT_EQ(error_of(six_joints("{d: 1e160, a: 0.1, alpha_deg: 0, limits_deg: [-90, 90]}")),
+            "bad.yaml: joints[0].d (line 2): 1e+160 m is beyond the bound of 1000 m on coordinates and lengths (a "
+            "robot cell; docs/file-formats.md)");
+  const std::string cap = error_of(six_joints(kJoint) +
+                                   "capsules:\n  - {frame: 2, from: [0, 0, 0], to: [-2e3, 0, 0], radius: 0.1}\n");
+  EXPECT_NE(cap.find("capsules[0].to[0] (line 9): -2000 m is beyond the bound of 1000 m"), std::string::npos) << cap;
+}
+
 }  // namespace
 }  // namespace apfstar

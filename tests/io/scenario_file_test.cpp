@@ -127,5 +127,73 @@ TEST(ScenarioFile, RegressionFuzzListAsAMappingKeyIsAnInputError) {
   EXPECT_THROW((void)parse_scenario_text(kStartGoal + "planner: {[a]: 1}\n", "k.yaml"), InputError);
 }
 
+// Issue #14: {center: [...], radius: 0.08, radius: 0.5} planned against 0.08 while other YAML
+// tools read 0.5: the same file meant two scenes.
+TEST(ScenarioFile, DuplicateKeyIsAnErrorNotTheFirstValueWinning) {
+  EXPECT_EQ(error_of(kStartGoal + "obstacles:\n  - {center: [0.5, 0.3, 0.5], radius: 0.08, radius: 0.5}\n"),
+            "s.yaml: obstacles[0].radius (line 4): the key 'radius' is given twice (first on line 4); give each key "
+            "once");
+  // At the top level, in block style, and through an alias to a mapping that repeats a key.
+  EXPECT_EQ(error_of(kStartGoal + "start: {joints_deg: [1, 0, 0, 0, 0, 0]}\n"),
+            "s.yaml: start (line 3): the key 'start' is given twice (first on line 1); give each key once");
+  EXPECT_NE(error_of(kStartGoal + "tool: &t {length: 0.1, radius: 0.02, length: 0.2}\n").find("'length' is given twice"),
+            std::string::npos);
+  // A key repeated in different mappings is fine.
+  EXPECT_EQ(error_of(kStartGoal + "obstacles:\n  - {center: [0.5, 0.3, 0.5], radius: 0.08}\n"
+                                  "  - {center: [0.5, -0.3, 0.5], radius: 0.08}\n"),
+            "(no error)");
+}
+
+// Issue #14: center [-1e160, 0, 0], radius 1e160 was accepted and every configuration was then
+// reported free (the squared distance overflowed).
+TEST(ScenarioFile, CoordinatesAndLengthsBeyondARobotCellAreRefused) {
+  const std::string bound = " m is beyond the bound of 1000 m on coordinates and lengths";
+  EXPECT_EQ(error_of(kStartGoal + "obstacles:\n  - {center: [-1e160, 0, 0], radius: 1e160}\n"),
+            "s.yaml: obstacles[0].center[0] (line 4): -1e+160" + bound + " (a robot cell; docs/file-formats.md)");
+  EXPECT_NE(error_of(kStartGoal + "obstacles:\n  - {center: [0.5, 0, 0], radius: 1e100}\n")
+                .find("obstacles[0].radius (line 4): 1e+100" + bound),
+            std::string::npos);
+  EXPECT_NE(error_of(kStartGoal + "obstacles:\n  - {box: {min: [0, 0, 0], max: [1, 1, 1e100]}}\n")
+                .find("obstacles[0].box.max[2] (line 4): 1e+100" + bound),
+            std::string::npos);
+  EXPECT_NE(error_of(kStartGoal + "obstacles:\n  - {points: [[0, 0, 0], [0, 1001, 0]]}\n")
+                .find("obstacles[0].points[1][1] (line 4): 1001" + bound),
+            std::string::npos);
+  EXPECT_NE(error_of("start: {joints_deg: [0, 0, 0, 0, 0, 0]}\ngoal: {position: [1e100, 0, 0]}\n")
+                .find("goal.position[0] (line 2): 1e+100" + bound),
+            std::string::npos);
+  EXPECT_NE(error_of(kStartGoal + "tool: {length: 0.1, radius: 0.02, offset: -5000}\n")
+                .find("tool.offset (line 3): -5000" + bound),
+            std::string::npos);
+  // 1000 m itself is accepted.
+  EXPECT_EQ(error_of(kStartGoal + "obstacles:\n  - {center: [1000, 0, 0], radius: 1}\n"), "(no error)");
+}
+
+// Issue #14: a quaternion of length 1.41 was normalised silently.
+TEST(ScenarioFile, NonUnitQuaternionIsRefusedNotNormalised) {
+  const std::string start = "start: {joints_deg: [0, 0, 0, 0, 0, 0]}\n";
+  EXPECT_EQ(error_of(start + "goal: {position: [0.3, 0, 0.5], orientation: [1, 0, 0, 1]}\n"),
+            "s.yaml: goal.orientation (line 2): the quaternion [w, x, y, z] has length 1.41421356, not 1: give a "
+            "unit quaternion (within 1e-6)");
+  // Printed values rounded to 7 digits (length 1 within 1e-7) are accepted.
+  EXPECT_EQ(error_of(start + "goal: {position: [0.3, 0, 0.5], orientation: [0.7071068, 0, 0.7071068, 0]}\n"),
+            "(no error)");
+}
+
+// Issue #14: 1e-320 was called "not a number"; it is a subnormal, refused for what it is.
+TEST(ScenarioFile, SubnormalAndOverflowingNumbersSayWhatIsWrong) {
+  EXPECT_EQ(error_of("start: {joints_deg: [0, 1e-320, 0, 0, 0, 0]}\ngoal: {joints: [0.5, 0, 0, 0, 0, 0]}\n"),
+            "s.yaml: start.joints_deg[1] (line 1): '1e-320' is too small (below 2.2e-308: subnormal); use 0 or a "
+            "normal number");
+  EXPECT_EQ(error_of("start: {joints_deg: [0, 1e400, 0, 0, 0, 0]}\ngoal: {joints: [0.5, 0, 0, 0, 0, 0]}\n"),
+            "s.yaml: start.joints_deg[1] (line 1): '1e400' is too large (beyond 1.8e308)");
+  EXPECT_EQ(error_of("start: {joints_deg: [0, 1e-3x, 0, 0, 0, 0]}\ngoal: {joints: [0.5, 0, 0, 0, 0, 0]}\n"),
+            "s.yaml: start.joints_deg[1] (line 1): '1e-3x' is not a number");
+  // The smallest normal number is a number.
+  EXPECT_EQ(error_of("start: {joints_deg: [0, 2.2250738585072014e-308, 0, 0, 0, 0]}\n"
+                     "goal: {joints: [0.5, 0, 0, 0, 0, 0]}\n"),
+            "(no error)");
+}
+
 }  // namespace
 }  // namespace apfstar

@@ -200,6 +200,15 @@ INSTANTIATE_TEST_SUITE_P(
                   irb120_urdf_with(R"(upper="1.9198621771937625" velocity="4.363323129985824")",
                                    R"(upper="1.9198621771937625" velocity="0")"),
                   {"joint 'joint_2' <limit>", "velocity"}},
+        // Issue #14: a velocity of 1e-300 rad/s was accepted and made the trajectory endless.
+        Malformed{"AbsurdlySmallVelocityIsRefused",
+                  irb120_urdf_with(R"(upper="1.9198621771937625" velocity="4.363323129985824")",
+                                   R"(upper="1.9198621771937625" velocity="1e-300")"),
+                  {"joint 'joint_2' <limit>", "velocity must be between 0.01 and 100 rad/s, got 1e-300"}},
+        Malformed{"AbsurdlyLargeVelocityIsRefused",
+                  irb120_urdf_with(R"(upper="1.9198621771937625" velocity="4.363323129985824")",
+                                   R"(upper="1.9198621771937625" velocity="1e6")"),
+                  {"joint 'joint_2' <limit>", "velocity must be between 0.01 and 100 rad/s"}},
         Malformed{"Branching",
                   irb120_urdf_with(R"(<link name="tool0"/>)", R"(<link name="tool0"/>
   <link name="camera"/>
@@ -265,6 +274,30 @@ TEST(UrdfFile, APercentInACommentIsAccepted) {
 TEST(UrdfFile, AMissingFileIsAnInputError) {
   EXPECT_TRUE(contains(error_of([] { (void)load_robot_file("/nonexistent/arm.urdf"); }),
                        "/nonexistent/arm.urdf"));
+}
+
+// Issue #14: a duplicate key in the collision YAML kept its first value silently, and an
+// absurd acceleration there was accepted.
+TEST(UrdfFile, DuplicateKeyInTheCollisionYamlIsAnError) {
+  const std::string xml = test::slurp(test::irb120_urdf_path());
+  const std::string e = error_of([&] {
+    (void)parse_urdf_text(xml, "a.urdf",
+                          "max_acceleration: [1, 2, 3, 4, 5, 6]\nmax_acceleration: [9, 9, 9, 9, 9, 9]\n",
+                          "a.collision.yaml");
+  });
+  EXPECT_TRUE(contains(e, "a.collision.yaml: max_acceleration (line 2): the key 'max_acceleration' is given twice "
+                          "(first on line 1)"))
+      << e;
+}
+
+TEST(UrdfFile, AbsurdAccelerationInTheCollisionYamlIsRefused) {
+  const std::string xml = test::slurp(test::irb120_urdf_path());
+  const std::string e = error_of([&] {
+    (void)parse_urdf_text(xml, "a.urdf", "max_acceleration: [1, 2, 3, 4, 5, 1e-300]\n", "a.collision.yaml");
+  });
+  EXPECT_TRUE(contains(e, "a.collision.yaml: max_acceleration[5] (line 1): must be between 0.01 and 1000 rad/s^2, "
+                          "got 1e-300"))
+      << e;
 }
 
 }  // namespace

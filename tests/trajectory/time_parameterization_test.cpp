@@ -6,6 +6,8 @@
 
 #include <gtest/gtest.h>
 
+#include "apfstar/core/error.hpp"
+
 #include "apfstar/trajectory/shortcut.hpp"
 #include "trajectory/trajectory_fixtures.hpp"
 
@@ -227,6 +229,75 @@ TEST(TimeParameterization, LimitsAreTheRobotFilesScaled) {
     EXPECT_NEAR(l.velocity_rad_s[j], deg_to_rad(v[j]) * 0.5, 1e-12);
     EXPECT_NEAR(l.acceleration_rad_s2[j], deg_to_rad(a[j]) * 0.25, 1e-12);
   }
+}
+
+// Issue #14: `export --speed 0.001 --rate-hz 100000` grew past 4 GB (it would have needed about
+// 70 GB): the sample count is computed first and refused past the cap, before any allocation.
+TEST(TimeParameterization, SamplesPastTheCapAreRefusedBeforeAllocating) {
+  const std::vector<Joints> move{Joints::Zero(), Joints::Constant(2.0)};
+  const BlendedPath path(move, {});
+  JointLimits slow;
+  slow.velocity_rad_s = Joints::Constant(1e-3);
+  slow.acceleration_rad_s2 = Joints::Constant(1e-6);
+  const Trajectory tr = time_parameterize(path, slow);
+  // The reference: each joint moves 2 rad rest to rest, accelerating to its speed limit,
+  // cruising and braking: d / v + v / a.
+  const double T = 2.0 / 1e-3 + 1e-3 / 1e-6;
+  ASSERT_NEAR(tr.duration_s(), T, 1e-3 * T);
+  const double n = trajectory_sample_count(tr.duration_s(), 100000);
+  EXPECT_GT(n, 3e8);
+  EXPECT_LT(n, 3.001e8);
+  try {
+    (void)tr.sample(100000);
+    FAIL() << "sampled " << n << " states";
+  } catch (const InputError& e) {
+    const std::string m = e.what();
+    EXPECT_NE(m.find("the trajectory would have 3e+08 samples (3e+03 s at 1e+05 Hz), more than the limit of "
+                     "1000000: raise the speed scale (--speed) or lower the sample rate (--rate-hz)"),
+              std::string::npos)
+        << m;
+  }
+  // At 250 Hz the same trajectory is within the cap, and the count predicted is the count made.
+  EXPECT_EQ(static_cast<double>(tr.sample(250).size()), trajectory_sample_count(tr.duration_s(), 250));
+}
+
+TEST(TimeParameterization, TheSampleCountPredictedIsTheCountMade) {
+  const CollisionModel model(irb120(), {});
+  std::mt19937_64 rng(14);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  for (int i = 0; i < 50; ++i) {
+    const std::vector<Joints> move{Joints::Zero(), Joints::NullaryExpr([&] { return u(rng); }),
+                                   Joints::NullaryExpr([&] { return u(rng); })};
+    const Trajectory tr = plan_trajectory(model, move).trajectory;
+    for (const double rate : {1.0, 7.0, 250.0, 1000.0, 12345.0}) {
+      EXPECT_EQ(static_cast<double>(tr.sample(rate).size()), trajectory_sample_count(tr.duration_s(), rate))
+          << "case " << i << " at " << rate << " Hz";
+    }
+  }
+}
+
+// The lower bound the plan command checks before planning: never above a real trajectory's time.
+TEST(TimeParameterization, MinDurationIsALowerBoundOfEveryTrajectory) {
+  const CollisionModel model(irb120(), {});
+  std::mt19937_64 rng(15);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  const JointLimits lim = joint_limits(irb120(), 0.5);
+  for (int i = 0; i < 50; ++i) {
+    const std::vector<Joints> move{Joints::NullaryExpr([&] { return u(rng); }),
+                                   Joints::NullaryExpr([&] { return u(rng); }),
+                                   Joints::NullaryExpr([&] { return u(rng); })};
+    TimingSettings ts;
+    ts.speed_scale = 0.5;
+    const double T = plan_trajectory(model, move, ts).trajectory.duration_s();
+    const double bound = min_duration_s(lim, move.front(), move.back());
+    EXPECT_GT(bound, 0.0);
+    EXPECT_LE(bound, T * (1 + 1e-9)) << "case " << i;
+  }
+  // A single straight joint move at its limits takes exactly the bound.
+  const std::vector<Joints> one{Joints::Zero(), (Joints() << 1.0, 0, 0, 0, 0, 0).finished()};
+  TimingSettings ts;
+  ts.speed_scale = 0.5;
+  EXPECT_NEAR(plan_trajectory(model, one, ts).trajectory.duration_s(), min_duration_s(lim, one[0], one[1]), 1e-4);
 }
 
 }  // namespace

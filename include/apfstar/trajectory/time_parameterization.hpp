@@ -24,6 +24,7 @@
 // crosses them.
 #pragma once
 
+#include <cstddef>
 #include <span>
 #include <vector>
 
@@ -32,11 +33,29 @@
 
 namespace apfstar {
 
+/// Caps on the sizes that follow from the input, each checked before anything of that size is
+/// allocated and refused with an InputError that gives the number and how to lower it
+/// (docs/errors.md, "Absurd sizes"). A sample is ~150 bytes in memory, ~350 in trajectory.csv.
+inline constexpr double kMaxTrajectorySamples = 1e6;
+inline constexpr std::size_t kMaxTrajectoryWaypoints = 1'000'000;
+inline constexpr double kMaxTrajectoryGridIntervals = 2e6;
+
+/// The number of samples sample(rate_hz) returns for a trajectory of `duration_s` (a double: it
+/// may be far beyond any integer type).
+[[nodiscard]] double trajectory_sample_count(double duration_s, double rate_hz);
+/// Throws InputError when a trajectory of `duration_s` sampled at `rate_hz` would have more than
+/// kMaxTrajectorySamples samples; `at_least`: the duration is a lower bound (before planning).
+void check_trajectory_samples(double duration_s, double rate_hz, bool at_least = false);
+
 /// Per-joint limits (rad/s, rad/s^2), all positive.
 struct JointLimits {
   Joints velocity_rad_s = Joints::Ones();
   Joints acceleration_rad_s2 = Joints::Ones();
 };
+
+/// A lower bound of the duration of any motion from `from` to `to` within `limits`: each joint
+/// must cover its own distance, at best accelerating, cruising and braking at its limits.
+[[nodiscard]] double min_duration_s(const JointLimits& limits, const Joints& from, const Joints& to);
 
 /// The robot's limits (robot file: max_velocity, max_acceleration) at a speed scale k in (0, 1]:
 /// velocities times k, accelerations times k^2, so that the trajectory is the full-speed one
@@ -91,7 +110,8 @@ class Trajectory {
   /// robot is at rest at the path's end (velocity and acceleration 0).
   [[nodiscard]] TrajectoryState at(double t_s) const;
   /// States at t = k / rate_hz for k = 0, 1, ... below the duration, then at the duration itself
-  /// (so the last sample is the path's end, at rest, and no gap exceeds 1 / rate_hz).
+  /// (so the last sample is the path's end, at rest, and no gap exceeds 1 / rate_hz). More than
+  /// kMaxTrajectorySamples samples are refused (InputError) before any is made.
   [[nodiscard]] std::vector<TrajectoryState> sample(double rate_hz) const;
 
  private:
@@ -100,7 +120,8 @@ class Trajectory {
 };
 
 /// The time-optimal trajectory along `path` within `limits` (settings: the grid). A path of zero
-/// length gives a trajectory of duration 0.
+/// length gives a trajectory of duration 0. A grid of more than kMaxTrajectoryGridIntervals
+/// intervals is refused (InputError) before it is built.
 [[nodiscard]] Trajectory time_parameterize(const BlendedPath& path, const JointLimits& limits,
                                            const TimingSettings& settings = {});
 
@@ -114,7 +135,8 @@ struct TimedPath {
 
 /// Blends every corner of a certified polyline within settings.blend_deviation_rad (each blend
 /// certified by certify_piece, else halved, else sharp), then time_parameterize with
-/// joint_limits(robot, settings.speed_scale).
+/// joint_limits(robot, settings.speed_scale). A path of more than kMaxTrajectoryWaypoints
+/// waypoints is refused (InputError) before any work.
 [[nodiscard]] TimedPath plan_trajectory(const CollisionModel& model, std::span<const Joints> path,
                                         const TimingSettings& settings = {});
 
