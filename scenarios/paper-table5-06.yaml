@@ -6,3 +6,5 @@ start: {position: [0.0, 0.346, 0.46]}
 goal: {position: [0.45, 0.15, 0.3]}
 obstacles:
   - {center: [0.45, 0.28, 0.3], radius: 0.06}
+# The paper keeps no clearance margin (the default is 5 mm; docs/planners.md, "Safety defaults").
+planner: {clearance_margin_m: 0}

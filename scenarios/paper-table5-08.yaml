@@ -6,3 +6,5 @@ start: {position: [0.0, 0.346, 0.46]}
 goal: {position: [0.09, -0.335, 0.297]}
 obstacles:
   - {center: [0.09, -0.335, 0.167], radius: 0.06}
+# The paper keeps no clearance margin (the default is 5 mm; docs/planners.md, "Safety defaults").
+planner: {clearance_margin_m: 0}

@@ -209,7 +209,7 @@ void add_plan(CLI::App& app, Action& action) {
   sub->add_flag("--no-view", o->no_view, "Do not write DIR/view.html (the 3D page of the plan)");
   sub->add_option("--speed", o->speed,
                   "Trajectory speed scale in (0, 1]: velocity limits times it, accelerations times its square "
-                  "(the planner key speed_scale; default 1)");
+                  "(the planner key speed_scale; default 0.25)");
   sub->add_option("--rate-hz", o->rate_hz, "Trajectory samples per second (the key sample_rate_hz; default 250)");
   sub->add_option("--export", o->exports,
                   "Also write FORMAT,... beside the report: rapid (program.mod), trajectory-csv (trajectory.csv), "

@@ -103,16 +103,16 @@ TEST(CliPlan, TheTrajectoryIsTimedAndItsDurationPrinted) {
   EXPECT_GT(T, 0.1);
   EXPECT_LT(T, 10.0);
   char line[64];
-  std::snprintf(line, sizeof line, "trajectory %.3f s at speed 1 (", T);
+  std::snprintf(line, sizeof line, "trajectory %.3f s at speed 0.25 (", T);
   EXPECT_NE(r.out.find(line), std::string::npos) << r.out;
   const auto& t = report["trajectory"];
   EXPECT_EQ(t["duration_s"], report["trajectory_duration_s"]);
-  EXPECT_EQ(t["speed_scale"].get<double>(), 1.0);
+  EXPECT_EQ(t["speed_scale"].get<double>(), 0.25);  // the default (issue #14)
   EXPECT_EQ(t["sample_rate_hz"].get<double>(), 250.0);
   EXPECT_EQ(t["samples"].get<std::size_t>(), static_cast<std::size_t>(std::ceil(T * 250 - 1e-9)) + 1);
   EXPECT_EQ(t["max_velocity_rad_s"].size(), 6u);
   // Half the speed: the same motion, twice as long; and another sample rate.
-  const auto h = run_apfstar("plan " + kExp2 + " --no-view --speed 0.5 --rate-hz 100 --out " + slow);
+  const auto h = run_apfstar("plan " + kExp2 + " --no-view --speed 0.125 --rate-hz 100 --out " + slow);
   ASSERT_EQ(h.status, 0) << h.out << h.err;
   const auto half = nlohmann::json::parse(test::slurp(slow + "/report.json"));
   EXPECT_NEAR(half["trajectory_duration_s"].get<double>(), 2 * T, 1e-9 * T);
@@ -158,14 +158,15 @@ TEST(CliExport, PlanWritesTheExportsAndExportReproducesThemExactly) {
       EXPECT_EQ(test::slurp(other + "/" + name), test::slurp(dir + "/" + name)) << fmt;
     }
   }
-  // Default output beside the report; --out - to stdout; --speed 0.5 doubles the duration.
+  // Default output beside the report; --out - to stdout; --speed 0.125 (half the default 0.25)
+  // doubles the duration.
   const auto beside = run_apfstar("export " + dir + "/report.json --format trajectory-csv");
   ASSERT_EQ(beside.status, 0) << beside.err;
   EXPECT_EQ(test::slurp(dir + "/trajectory.csv"), csv);
   const auto out = run_apfstar("export " + dir + "/report.json --format trajectory-csv --out -");
   ASSERT_EQ(out.status, 0);
   EXPECT_EQ(out.out, csv);
-  const auto slow = run_apfstar("export " + dir + "/report.json --format trajectory-csv --speed 0.5 --out -");
+  const auto slow = run_apfstar("export " + dir + "/report.json --format trajectory-csv --speed 0.125 --out -");
   ASSERT_EQ(slow.status, 0) << slow.err;
   const std::string slow_last = slow.out.substr(slow.out.rfind('\n', slow.out.size() - 2) + 1);
   EXPECT_NEAR(std::stod(slow_last.substr(0, slow_last.find(','))), 2 * report["trajectory_duration_s"].get<double>(),
@@ -234,6 +235,42 @@ TEST(CliExport, AReportFromAnotherSceneIsRefused) {
   EXPECT_EQ(r.status, 2) << r.out << r.err;
   EXPECT_NE(r.err.find("its path is not collision-free in " + dir + "/wall.yaml"), std::string::npos) << r.err;
   EXPECT_FALSE(std::filesystem::exists(dir + "/p.mod"));
+}
+
+// Issue #14: the defaults sent RAPID programs at full speed (a 1.95 m/s flange peak) and let OMPL
+// paths pass 30-70 um from obstacles as "certified". Experiment II's scene without the paper's
+// own settings gets the new defaults: a 5 mm clearance and a quarter of full speed.
+TEST(CliPlan, DefaultsKeepFiveMillimetresAndAQuarterOfFullSpeed) {
+  const std::string dir = test::temp_dir("plan_defaults");
+  std::string scene = test::slurp(kExp2);
+  const auto at = scene.find("planner: {clearance_margin_m: 0}");
+  ASSERT_NE(at, std::string::npos);
+  scene.erase(at);
+  std::ofstream(dir + "/s.yaml") << scene;
+  for (const std::string planner : {"apf-astar", "rrt-connect"}) {
+    const std::string out = dir + "/" + planner;
+    const auto r = run_apfstar("plan " + dir + "/s.yaml --planner " + planner + " --no-view --export rapid --out " + out);
+    ASSERT_EQ(r.status, 0) << r.out << r.err;
+    const auto report = nlohmann::json::parse(test::slurp(out + "/report.json"));
+    EXPECT_GE(report["min_clearance_m"].get<double>(), 0.005) << planner;
+    EXPECT_GE(report["raw"]["min_clearance_m"].get<double>(), 0.005) << planner;
+    EXPECT_EQ(report["trajectory"]["speed_scale"].get<double>(), 0.25);
+    // The limits applied are a quarter of the robot file's velocities (250 deg/s for joint 1).
+    EXPECT_NEAR(report["trajectory"]["max_velocity_rad_s"][0].get<double>(),
+                0.25 * 250 * 3.14159265358979323846 / 180, 1e-12);
+    // The RAPID speed data (the trajectory's flange peak, mm/s rounded up) is a quarter of the
+    // same path's at full speed: the same motion 4 times slower, its peak found at the 250 Hz
+    // samples (4 times denser in the slower one, hence within 2%, not exactly).
+    auto tcp_speed = [](const std::string& mod) {
+      const auto v = mod.find("CONST speeddata v_apfstar := [");
+      return v == std::string::npos ? -1.0 : std::stod(mod.substr(v + 30));
+    };
+    const auto full = run_apfstar("export " + out + "/report.json --format rapid --speed 1 --out -");
+    ASSERT_EQ(full.status, 0) << full.err;
+    const double quarter = tcp_speed(test::slurp(out + "/program.mod")), at_full = tcp_speed(full.out);
+    EXPECT_GT(at_full, 100.0) << planner;
+    EXPECT_NEAR(quarter, at_full / 4, 0.02 * at_full / 4) << planner;
+  }
 }
 
 TEST(CliPlan, SameSeedGivesTheSamePath) {

@@ -34,6 +34,14 @@ PlannerSettings harness_settings(const std::string& name) {
   return s;
 }
 
+/// The cages below leave 0.5 mm around the arm: those tests are about having no way out, not
+/// about margins, so they keep no clearance margin (the default is 5 mm since issue #14).
+PlannerSettings cage_settings(const std::string& name) {
+  PlannerSettings s = harness_settings(name);
+  s.clearance_margin_m = 0.0;
+  return s;
+}
+
 /// Everything a result must satisfy, whatever its status.
 void expect_valid(const Problem& p, const PlanResult& r, const std::string& where) {
   SCOPED_TRACE(where + ": " + r.message);
@@ -134,7 +142,7 @@ Problem boxed_in(const Joints& q, const PlannerSettings& settings) {
 TEST(PlannerHarness, AWorldWithNoWayOutEndsWithoutSuccessWithinTheBudget) {
   Joints q;
   q << 0.3, 0.2, -0.3, 0.5, 0.6, 0.0;
-  const Problem cage = boxed_in(q, harness_settings("apf-astar"));
+  const Problem cage = boxed_in(q, cage_settings("apf-astar"));
   const CollisionModel& model = *cage.model;
   ASSERT_GT(model.clearance_m(q), 0.0);
   // Every single-joint step of lambda from the start collides, except joint 6 (which turns the
@@ -157,7 +165,7 @@ TEST(PlannerHarness, AWorldWithNoWayOutEndsWithoutSuccessWithinTheBudget) {
     ASSERT_LT(++tries, 100000);
   } while (!(model.clearance_m(outside) > 0.01) || std::abs(outside[0] - q[0]) < deg_to_rad(60));
   for (const std::string& name : kPlanners) {
-    PlannerSettings s = harness_settings(name);
+    PlannerSettings s = cage_settings(name);
     s.max_iterations = 2000;
     Problem p = cage;
     p.settings = s;
@@ -206,7 +214,7 @@ double time_slack_s() {
 TEST(PlannerHarness, EveryPlannerHonoursItsTimeBudgetInAWorldWithNoWayOut) {
   Joints q;
   q << 0.3, 0.2, -0.3, 0.5, 0.6, 0.0;
-  const Problem cage = boxed_in(q, harness_settings("apf-astar"));
+  const Problem cage = boxed_in(q, cage_settings("apf-astar"));
   std::mt19937_64 rng(8);
   Joints outside;
   do {
@@ -216,7 +224,7 @@ TEST(PlannerHarness, EveryPlannerHonoursItsTimeBudgetInAWorldWithNoWayOut) {
   const double bound_s = 1.1 * budget_s + time_slack_s();
   for (const std::string& name : kAllPlanners) {
     Problem p = cage;
-    p.settings = harness_settings(name);
+    p.settings = cage_settings(name);
     p.settings.max_iterations = 1'000'000'000;
     p.settings.astar_max_expansions = 1'000'000'000;
     p.settings.time_limit_s = budget_s;

@@ -26,7 +26,9 @@ struct PlannerSettings {
 
   std::uint64_t seed = 1;
   /// Keep at least this much clearance on every returned segment (0: touching is the limit).
-  double clearance_margin_m = 0.0;
+  /// 5 mm by default, a margin for a real cell (docs/planners.md, "Safety defaults"); the paper's
+  /// scenarios set 0, the paper's.
+  double clearance_margin_m = 0.005;
   /// The path counts as reaching the goal when the flange is within this distance of it.
   double goal_tolerance_m = 1e-6;
 
@@ -74,7 +76,8 @@ struct PlannerSettings {
   /// Trajectory: how far the motion may leave the path at a corner (deg); 0: stop at every corner.
   double blend_deviation_deg = 1.0;
   /// Trajectory speed scale in (0, 1]: velocity limits times it, acceleration limits times its square.
-  double speed_scale = 1.0;
+  /// A quarter of full speed by default: a safe first run on a real cell (docs/planners.md).
+  double speed_scale = 0.25;
   /// Trajectory samples per second (trajectory.csv, trajectory.json).
   double sample_rate_hz = 250.0;
 };
