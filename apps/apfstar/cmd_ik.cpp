@@ -1,7 +1,9 @@
 // apfstar ik: inverse kinematics of a position (or a full pose).
+#include <cmath>
 #include <iostream>
 #include <memory>
 #include <nlohmann/json.hpp>
+#include <sstream>
 
 #include "apfstar/core/error.hpp"
 #include "apfstar/io/robot_file.hpp"
@@ -42,6 +44,12 @@ void add_ik(CLI::App& app, Action& action) {
         const std::vector<double> v = parse_numbers(o->quaternion, 4, "--quaternion");
         Eigen::Quaterniond quat(v[0], v[1], v[2], v[3]);
         if (quat.norm() < 1e-9) throw InputError("--quaternion: the quaternion has zero length");
+        if (std::fabs(quat.norm() - 1.0) > 1e-6) {  // as a scenario's orientation: never normalised silently
+          std::ostringstream m;
+          m.precision(9);
+          m << "--quaternion: the quaternion has length " << quat.norm() << ", not 1: give a unit quaternion (within 1e-6)";
+          throw InputError(m.str());
+        }
         quat.normalize();
         Frame pose;
         pose.rotation = quat.toRotationMatrix();

@@ -196,6 +196,8 @@ std::vector<Case> cases() {
       {"E-CLI-19", {{"s.yaml", text(kOk)}}, "bench --planners apf,rrt-fast --count 1 --out {out}", 2,
        {"^apfstar: error: --planners: unknown planner 'rrt-fast' \\(known: "}},
       {"E-CLI-20", {{"s.yaml", text(kOk)}}, kPlan + " --export rapid,gcode", 2, {"^apfstar: error: --export: .*gcode"}},
+      {"E-CLI-21", {}, "ik --position 0.3,0,0.5 --quaternion 1,0,0,1", 2,
+       {"^apfstar: error: --quaternion: the quaternion has length 1.41421356, not 1: give a unit quaternion"}},
       // ---- paths for check --path
       {"E-PATH-01", {{"s.yaml", text(kOk)}, {"p.csv", text("a,b,c\n0,0,0,0,0,0\n")}}, "check {d}/s.yaml --path {d}/p.csv",
        2, {"^apfstar: error: .*p.csv: line 1: expected the header 'q1,q2,q3,q4,q5,q6'"}},
