@@ -242,7 +242,7 @@ ViewPath read_view_path(const std::string& file) {
   if (first != std::string::npos && text[first] == '{') {
     json report;
     try {
-      report = json::parse(text);
+      report = io::parse_json_unique_keys(text, file);  // a key given twice is an error
     } catch (const json::parse_error& e) {
       throw InputError(file + ": not valid JSON: " + e.what());
     }

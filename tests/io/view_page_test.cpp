@@ -262,5 +262,20 @@ TEST(ViewPage, ExperimentTwoWithTwoLongPathsStaysUnderTwoMegabytes) {
   EXPECT_LT(html.size(), 2u * 1024 * 1024) << html.size();
 }
 
+// Issue #14: `view` read a report whose "path" was given twice (nlohmann keeps the last, the
+// path reader the first): the page could show another path than `check` certifies.
+TEST(ViewPage, AReportWithADuplicateKeyIsRefused) {
+  const std::string file = test::temp_dir("view_dup") + "/r.json";
+  std::ofstream(file) << "{\"path\": [[0,0,0,0,0,0]],\n \"success\": true,\n \"path\": [[0.1,0,0,0,0,0]]}";
+  try {
+    (void)read_view_path(file);
+    FAIL() << "read a report with two paths";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("r.json: path (line 3): the key 'path' is given twice (first on line 1)"),
+              std::string::npos)
+        << e.what();
+  }
+}
+
 }  // namespace
 }  // namespace apfstar
