@@ -104,6 +104,11 @@ int run(const Options& o) {
     apply(kv.substr(0, eq), kv.substr(eq + 1), "--set " + kv.substr(0, eq));
   }
   const Problem problem = resolve_problem(scenario);
+  // The trajectory's sample count is capped (docs/errors.md, E-LIM-13); any path takes at least
+  // this long, so a count past the cap is refused before planning, not after.
+  check_trajectory_samples(min_duration_s(joint_limits(problem.model->robot(), ps.speed_scale), problem.start,
+                                          problem.goal),
+                           ps.sample_rate_hz, /*at_least=*/true);
   const PlanResult result = plan(problem);
   const PathMetrics raw_metrics = measure_path(*problem.model, result.path, problem.goal_position_m);
   const FinalPath final = final_path(problem, result, raw_metrics, o.raw);
@@ -220,7 +225,7 @@ void add_plan(CLI::App& app, Action& action) {
   sub->add_flag("--no-view", o->no_view, "Do not write DIR/view.html (the 3D page of the plan)");
   sub->add_option("--speed", o->speed,
                   "Trajectory speed scale in (0, 1]: velocity limits times it, accelerations times its square "
-                  "(the planner key speed_scale; default 1)");
+                  "(the planner key speed_scale; default 0.25)");
   sub->add_option("--rate-hz", o->rate_hz, "Trajectory samples per second (the key sample_rate_hz; default 250)");
   sub->add_option("--export", o->exports,
                   "Also write FORMAT,... beside the report: rapid (program.mod), trajectory-csv (trajectory.csv), "
