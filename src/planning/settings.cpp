@@ -25,7 +25,10 @@ const std::vector<SettingKey>& planner_setting_keys() {
          "n, power of the safe-distance factor (Eq. 20)");
     real("step_deg", &PlannerSettings::step_deg, 1e-4, 45, "lambda, APF step (deg)");
     real("astar_step_deg", &PlannerSettings::astar_step_deg, 1e-3, 45, "mu, A* joint step (deg)");
-    SettingKey it{"max_iterations", K::kInteger, 1, 1e9, "iteration budget (APF steps + A* expansions)"};
+    // The iteration budgets bound what a planner keeps (a waypoint per APF step, a node per A*
+    // expansion): at 10^7 a path holds at most 480 MB of joint values (docs/errors.md, E-LIM-09).
+    constexpr double kMaxIterations = 1e7;
+    SettingKey it{"max_iterations", K::kInteger, 1, kMaxIterations, "iteration budget (APF steps + A* expansions)"};
     it.integer = &PlannerSettings::max_iterations;
     k.push_back(it);
     real("time_limit_s", &PlannerSettings::time_limit_s, 1e-6, 86400, "wall-time budget (s)");
@@ -58,7 +61,7 @@ const std::vector<SettingKey>& planner_setting_keys() {
          "w of f = g + w h: 1 is plain A* (optimal), w > 1 costs at most w times the optimum, 0 is Dijkstra");
     integer("astar_full_neighbourhood", &PlannerSettings::astar_full_neighbourhood, 0, 1,
             "A* neighbours: 0 = the 12 single-joint moves of +-mu, 1 = all 3^6 - 1 lattice neighbours");
-    integer("astar_max_expansions", &PlannerSettings::astar_max_expansions, 1, 1e9,
+    integer("astar_max_expansions", &PlannerSettings::astar_max_expansions, 1, kMaxIterations,
             "A* node expansions allowed for one escape toward one virtual target");
     real("virtual_target_max_deg", &PlannerSettings::virtual_target_max_deg, 0.1, 360,
          "largest joint offset of a virtual target (deg); half and a quarter of it are tried too");

@@ -108,7 +108,7 @@ TEST(Hostile, PaperRanWithZeroOrNegativeIterationBudget) {
   const Folder f("paper_budget");
   for (const char* n : {"0", "-5", "2000000000"}) {
     const std::string args = "paper --quiet --repeats 1 --max-iterations " + std::string(n) + " --out " + f.dir + "/o";
-    expect_refused(run_apfstar(args), "^apfstar: error: --max-iterations: must be between 1 and 1e\\+09, got ", args);
+    expect_refused(run_apfstar(args), "^apfstar: error: --max-iterations: must be between 1 and 1e\\+07, got ", args);
   }
   EXPECT_FALSE(fs::exists(f.dir + "/o"));
 }

@@ -79,7 +79,7 @@ TEST(ScenarioFile, EveryBadInputHasOneMessageNamingTheKeyAndLine) {
   EXPECT_EQ(error_of(kStartGoal + "planner: {name: rrt}\n"),
             "s.yaml: planner.name (line 3): unknown planner 'rrt' (known: apf-astar, apf, apf-joint, astar, rrt-connect, prm, rrt-star, bit-star)");
   EXPECT_EQ(error_of(kStartGoal + "planner: {max_iterations: 0}\n"),
-            "s.yaml: planner.max_iterations (line 3): must be between 1 and 1e+09, got 0");
+            "s.yaml: planner.max_iterations (line 3): must be between 1 and 1e+07, got 0");
   EXPECT_NE(error_of(kStartGoal + "planner: {k_repulsve: 3}\n").find("unknown key 'k_repulsve'"),
             std::string::npos);
   EXPECT_NE(error_of("start: [0, 0]\ngoal: {joints: [0, 0, 0, 0, 0, 0]}\n").find("start (line 1): expected a mapping"),
