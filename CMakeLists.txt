@@ -55,25 +55,84 @@ if(APFSTAR_SANITIZE)
   target_link_options(apfstar_options INTERFACE -fsanitize=address,undefined)
 endif()
 
-# The library: one folder per concept under src/ and include/apfstar/.
-file(GLOB_RECURSE APFSTAR_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/*.cpp)
-add_library(apfstar_lib STATIC ${APFSTAR_SOURCES})
-target_include_directories(apfstar_lib PUBLIC ${PROJECT_SOURCE_DIR}/include)
-target_link_libraries(apfstar_lib PUBLIC Eigen3::Eigen yaml-cpp nlohmann_json::nlohmann_json apfstar_options)
-target_compile_definitions(apfstar_lib PUBLIC APFSTAR_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+# The library: one folder per concept under src/ and include/apfstar/, one target per layer.
+# Each layer includes only the layers listed before it (tests/layers_test.cpp checks the includes):
+#   apfstar::core      core, robot, kinematics, geometry, collision, planning, trajectory (Eigen)
+#   apfstar::ompl      baselines: OMPL's planners on our collision model
+#   apfstar::registry  every planner by name, ours and OMPL's (registry/planners.hpp)
+#   apfstar::scenes    generated scenes
+#   apfstar::io        scenario, robot (YAML, URDF), report and export files (yaml-cpp, json, urdfdom)
+#   apfstar::viewer    the browser page (three.js bundled at build time)
+#   apfstar::bench     the planner suite against OMPL
+# The warnings (-Werror) and -fno-math-errno are private: they do not reach a user's targets.
+function(apfstar_layer name)
+  cmake_parse_arguments(L "" "" "DIRS;FILES;PUBLIC;PRIVATE" ${ARGN})
+  set(sources ${L_FILES})
+  foreach(d ${L_DIRS})
+    file(GLOB_RECURSE found CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/${d}/*.cpp)
+    list(APPEND sources ${found})
+  endforeach()
+  add_library(apfstar_${name} STATIC ${sources})
+  add_library(apfstar::${name} ALIAS apfstar_${name})
+  set_target_properties(apfstar_${name} PROPERTIES EXPORT_NAME ${name} OUTPUT_NAME apfstar_${name})
+  target_include_directories(apfstar_${name} PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
+                                                    $<INSTALL_INTERFACE:include>)
+  target_compile_features(apfstar_${name} PUBLIC cxx_std_20)
+  target_link_libraries(apfstar_${name} PUBLIC ${L_PUBLIC} PRIVATE apfstar_options ${L_PRIVATE})
+endfunction()
 
-# The browser viewer's page (three.js bundled at build time), compiled into apfstar_lib.
-add_subdirectory(viewer)
 # OMPL's headers as SYSTEM (they warn); link only libompl itself: the Boost libraries its config
 # lists are development names that Debian's runtime packages lack, and libompl brings them.
 list(GET OMPL_LIBRARIES 0 APFSTAR_OMPL_LIBRARY)
-target_include_directories(apfstar_lib SYSTEM PRIVATE ${OMPL_INCLUDE_DIR})
-target_link_libraries(apfstar_lib PRIVATE ${APFSTAR_OMPL_LIBRARY} PkgConfig::URDFDOM PkgConfig::TINYXML)
 
+apfstar_layer(core DIRS core robot kinematics geometry collision planning trajectory PUBLIC Eigen3::Eigen)
+apfstar_layer(ompl DIRS baselines PUBLIC apfstar_core PRIVATE ${APFSTAR_OMPL_LIBRARY})
+target_include_directories(apfstar_ompl SYSTEM PRIVATE ${OMPL_INCLUDE_DIR})
+apfstar_layer(registry DIRS registry PUBLIC apfstar_core PRIVATE apfstar_ompl)
+apfstar_layer(scenes DIRS scenes PUBLIC apfstar_core)
+apfstar_layer(io DIRS io PUBLIC apfstar_core nlohmann_json::nlohmann_json
+              PRIVATE apfstar_registry yaml-cpp PkgConfig::URDFDOM PkgConfig::TINYXML)
+# The browser viewer's page (viewer/CMakeLists.txt), compiled into apfstar::viewer as bytes.
+add_subdirectory(viewer)
+apfstar_layer(viewer DIRS viewer PUBLIC apfstar_io PRIVATE apfstar_viewer_page)
+target_include_directories(apfstar_viewer PRIVATE ${PROJECT_SOURCE_DIR}/src/io)  # io's private helpers
+apfstar_layer(bench DIRS bench PUBLIC apfstar_io PRIVATE apfstar_registry apfstar_scenes apfstar_ompl)
+
+# Everything, for the tool, the tests and the benchmarks.
+add_library(apfstar_lib INTERFACE)
+target_link_libraries(apfstar_lib INTERFACE apfstar_core apfstar_ompl apfstar_registry apfstar_scenes apfstar_io
+                                            apfstar_viewer apfstar_bench yaml-cpp)
+
+include(GNUInstallDirs)
 # The command-line tool.
 file(GLOB APFSTAR_APP_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/apps/apfstar/*.cpp)
 add_executable(apfstar ${APFSTAR_APP_SOURCES})
-target_link_libraries(apfstar PRIVATE apfstar_lib CLI11::CLI11)
+target_link_libraries(apfstar PRIVATE apfstar_lib apfstar_options CLI11::CLI11)
+# Where the tool finds its data (robots, the paper's scenarios): beside the installed binary
+# (../share/apfstar), else this source tree (apps/apfstar/data_dir.cpp).
+target_compile_definitions(apfstar PRIVATE APFSTAR_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+                                           APFSTAR_INSTALL_DATADIR="${CMAKE_INSTALL_DATADIR}/apfstar")
+
+# ---- Installed package: cmake --install BUILD --prefix P gives P/bin/apfstar, the headers, the
+# layers' libraries, apfstarConfig.cmake (find_package(apfstar CONFIG), targets apfstar::core,
+# apfstar::io, ...) and the data the tool reads (P/share/apfstar/robots, scenarios).
+include(GNUInstallDirs)
+include(CMakePackageConfigHelpers)
+set_target_properties(apfstar_options PROPERTIES EXPORT_NAME options)
+set_target_properties(apfstar_viewer_page PROPERTIES EXPORT_NAME viewer_page)
+install(TARGETS apfstar RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(TARGETS apfstar_core apfstar_ompl apfstar_registry apfstar_scenes apfstar_io apfstar_viewer apfstar_bench
+                apfstar_viewer_page apfstar_options
+        EXPORT apfstarTargets ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
+install(DIRECTORY include/apfstar DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(DIRECTORY robots scenarios DESTINATION ${CMAKE_INSTALL_DATADIR}/apfstar)
+install(EXPORT apfstarTargets NAMESPACE apfstar:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/apfstar)
+configure_package_config_file(cmake/apfstarConfig.cmake.in ${CMAKE_CURRENT_BINARY_DIR}/apfstarConfig.cmake
+                              INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/apfstar)
+write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/apfstarConfigVersion.cmake
+                                 COMPATIBILITY SameMinorVersion)
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/apfstarConfig.cmake ${CMAKE_CURRENT_BINARY_DIR}/apfstarConfigVersion.cmake
+        DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/apfstar)
 
 if(APFSTAR_BUILD_TESTS)
   enable_testing()

@@ -5,7 +5,8 @@ file(GLOB APFSTAR_BENCH_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_
 foreach(src ${APFSTAR_BENCH_SOURCES})
   get_filename_component(name ${src} NAME_WE)
   add_executable(${name} ${src})
-  target_link_libraries(${name} PRIVATE apfstar_lib benchmark::benchmark)
+  target_link_libraries(${name} PRIVATE apfstar_lib apfstar_options benchmark::benchmark)
+  target_compile_definitions(${name} PRIVATE APFSTAR_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   # Shared helpers of tests and benchmarks (e.g. tests/fcl_shapes.hpp).
   target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/tests)
   if(name MATCHES "fcl")

@@ -4,6 +4,7 @@
 #include <filesystem>
 
 #include "apfstar/io/scenario_file.hpp"
+#include "apfstar/io/scenario_problem.hpp"
 #include "apfstar/planning/planner.hpp"
 
 namespace apfstar::bench {

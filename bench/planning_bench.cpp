@@ -22,6 +22,7 @@
 #include "apfstar/planning/astar.hpp"
 #include "apfstar/planning/path_metrics.hpp"
 #include "apfstar/planning/planner.hpp"
+#include "apfstar/registry/planners.hpp"
 #include "apfstar/trajectory/shortcut.hpp"
 #include "bench_support.hpp"
 

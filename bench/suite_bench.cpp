@@ -21,6 +21,7 @@
 #include "apfstar/planning/apf.hpp"
 #include "apfstar/planning/astar.hpp"
 #include "apfstar/planning/planner.hpp"
+#include "apfstar/registry/planners.hpp"
 #include "bench_support.hpp"
 
 namespace {

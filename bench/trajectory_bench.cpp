@@ -12,6 +12,7 @@
 #include "apfstar/io/scenario_file.hpp"
 #include "apfstar/planning/path_metrics.hpp"
 #include "apfstar/planning/planner.hpp"
+#include "apfstar/registry/planners.hpp"
 #include "apfstar/trajectory/shortcut.hpp"
 #include "apfstar/trajectory/time_parameterization.hpp"
 #include "bench_support.hpp"

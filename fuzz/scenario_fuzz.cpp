@@ -5,6 +5,7 @@
 
 #include "apfstar/core/error.hpp"
 #include "apfstar/io/scenario_file.hpp"
+#include "apfstar/io/scenario_problem.hpp"
 #include "apfstar/planning/problem.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {

@@ -5,9 +5,10 @@ find_package(fcl QUIET)
 # Every test program compiles with the same flags; the headers they all parse (GoogleTest, Eigen,
 # nlohmann-json: about 4 s of CPU per file at -O3) are precompiled once and reused by all.
 function(apfstar_test_settings target)
-  target_link_libraries(${target} PRIVATE apfstar_lib GTest::gtest GTest::gtest_main)
+  target_link_libraries(${target} PRIVATE apfstar_lib apfstar_options GTest::gtest GTest::gtest_main)
   target_include_directories(${target} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   target_compile_definitions(${target} PRIVATE
+    APFSTAR_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     APFSTAR_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
     APFSTAR_EXAMPLES_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data/examples"
     APFSTAR_BINARY="$<TARGET_FILE:apfstar>")
@@ -38,7 +39,8 @@ endforeach()
 # driven by playwright-core from viewer/node_modules. Label "browser" (ctest -L browser). They are
 # SKIPPED (exit 77) only when node, chromium or viewer/node_modules are absent, and print why.
 add_executable(browser_fixtures ${CMAKE_CURRENT_SOURCE_DIR}/browser/browser_fixtures.cpp)
-target_link_libraries(browser_fixtures PRIVATE apfstar_lib)
+target_link_libraries(browser_fixtures PRIVATE apfstar_lib apfstar_options)
+target_compile_definitions(browser_fixtures PRIVATE APFSTAR_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 set(APFSTAR_CHROMIUM /usr/bin/chromium CACHE FILEPATH "Chromium for the browser tests")
 file(GLOB APFSTAR_BROWSER_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/browser/*.test.mjs)
 foreach(src ${APFSTAR_BROWSER_TESTS})
@@ -52,3 +54,12 @@ foreach(src ${APFSTAR_BROWSER_TESTS})
   set_tests_properties(browser_${name} PROPERTIES LABELS browser SKIP_RETURN_CODE 77 TIMEOUT 900 RUN_SERIAL TRUE
     ENVIRONMENT "APFSTAR_BINARY=$<TARGET_FILE:apfstar>;APFSTAR_FIXTURES=$<TARGET_FILE:browser_fixtures>;APFSTAR_SOURCE_DIR=${PROJECT_SOURCE_DIR};APFSTAR_CHROMIUM=${APFSTAR_CHROMIUM};APFSTAR_TEST_OUT=${CMAKE_CURRENT_BINARY_DIR}/browser/${name}")
 endforeach()
+
+# ---- The installed package (tests/install/install_test.sh): install, the installed tool from
+# another folder, and examples/consumer built against the package. Needs the whole build; the
+# release suite runs it (the sanitizer build's libraries need the sanitizers' runtime to link).
+if(NOT APFSTAR_SANITIZE)
+  add_test(NAME install_package COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/install/install_test.sh ${PROJECT_BINARY_DIR}
+           ${PROJECT_SOURCE_DIR})
+  set_tests_properties(install_package PROPERTIES LABELS install TIMEOUT 900 RUN_SERIAL TRUE)
+endif()

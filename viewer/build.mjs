@@ -1,6 +1,6 @@
 // Builds the viewer's page template: src/main.js and three.js bundled by esbuild into one
 // classic script, inlined into src/page.html. The result still holds two placeholders,
-// @@APFSTAR_TITLE@@ and @@APFSTAR_DATA@@, which src/io/view_page.cpp fills in.
+// @@APFSTAR_TITLE@@ and @@APFSTAR_DATA@@, which src/viewer/view_page.cpp fills in.
 // With --cpp FILE it also writes a C++ source defining apfstar::detail::viewer_page_template(),
 // the page as bytes, which CMake compiles into the library.
 // Usage: node build.mjs --out FILE [--cpp FILE]   (run by CMake; needs `npm ci` in this folder)

@@ -49,6 +49,10 @@ void check_output_file(const std::string& file);
 /// exit status: InputError 2, std::bad_alloc and any other exception 3 (docs/errors.md).
 int run_guarded(const std::function<int()>& body);
 
+/// A data file or folder of the tool (`scenarios`, `robots/irb120.yaml`): beside the installed
+/// binary (BIN/../share/apfstar/RELATIVE) when there, else in the source tree it was built from.
+std::string data_path(const std::string& relative);
+
 /// Exactly `expected` comma-separated finite numbers; names the option in every error.
 std::vector<double> parse_numbers(const std::string& text, std::size_t expected, const std::string& option);
 /// "A,B,C,D,E,F" in degrees -> radians; names the option in every error.

@@ -8,6 +8,7 @@
 #include "apfstar/core/error.hpp"
 #include "apfstar/io/report_file.hpp"
 #include "apfstar/io/scenario_file.hpp"
+#include "apfstar/io/scenario_problem.hpp"
 #include "apfstar/planning/path_verdict.hpp"
 #include "cli.hpp"
 #include "json_out.hpp"

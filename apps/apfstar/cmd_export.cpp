@@ -12,6 +12,7 @@
 #include "apfstar/io/export.hpp"
 #include "apfstar/io/report_file.hpp"
 #include "apfstar/io/scenario_file.hpp"
+#include "apfstar/io/scenario_problem.hpp"
 #include "apfstar/planning/path_verdict.hpp"
 #include "cli.hpp"
 

@@ -10,10 +10,12 @@
 #include "apfstar/core/error.hpp"
 #include "apfstar/io/atomic_file.hpp"
 #include "apfstar/io/report_file.hpp"
-#include "apfstar/io/path_figure.hpp"
+#include "apfstar/viewer/path_figure.hpp"
 #include "apfstar/io/scenario_file.hpp"
-#include "apfstar/io/view_page.hpp"
+#include "apfstar/io/scenario_problem.hpp"
+#include "apfstar/viewer/view_page.hpp"
 #include "apfstar/planning/planner.hpp"
+#include "apfstar/registry/planners.hpp"
 #include "cli.hpp"
 
 namespace apfstar::cli {
@@ -133,7 +135,7 @@ int run(const Options& o) {
   }
   for (const std::string& f : folders) check_output_folder(o.out + "/" + f);
   for (const char* f : {"paper.md", "paper.json", "experiment-2-view.html"}) check_output_file(o.out + "/" + f);
-  const std::string dir = (std::filesystem::path(APFSTAR_SOURCE_DIR) / "scenarios").string() + "/";
+  const std::string dir = data_path("scenarios") + "/";
   ensure_directory(o.out);
   auto progress = [&](const std::string& what) {
     if (!o.quiet) std::fprintf(stderr, "paper: %s\n", what.c_str());

@@ -10,9 +10,10 @@
 
 #include "apfstar/core/error.hpp"
 #include "apfstar/io/atomic_file.hpp"
-#include "apfstar/io/path_figure.hpp"
+#include "apfstar/viewer/path_figure.hpp"
 #include "apfstar/io/report_file.hpp"
-#include "apfstar/io/view_page.hpp"
+#include "apfstar/io/scenario_problem.hpp"
+#include "apfstar/viewer/view_page.hpp"
 #include "apfstar/planning/path_verdict.hpp"
 #include "cli.hpp"
 

@@ -11,7 +11,7 @@
 #include "apfstar/io/atomic_file.hpp"
 #include "apfstar/io/robot_file.hpp"
 #include "apfstar/io/svg_figure.hpp"
-#include "apfstar/io/view_page.hpp"
+#include "apfstar/viewer/view_page.hpp"
 #include "apfstar/kinematics/workspace.hpp"
 #include "cli.hpp"
 #include "json_out.hpp"

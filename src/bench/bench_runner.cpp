@@ -12,8 +12,10 @@
 #include "apfstar/collision/motion_check.hpp"
 #include "apfstar/core/error.hpp"
 #include "apfstar/io/scenario_file.hpp"
+#include "apfstar/io/scenario_problem.hpp"
 #include "apfstar/planning/path_metrics.hpp"
 #include "apfstar/planning/planner.hpp"
+#include "apfstar/registry/planners.hpp"
 
 namespace apfstar {
 namespace {

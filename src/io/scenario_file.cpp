@@ -10,6 +10,7 @@
 #include "apfstar/geometry/bounding.hpp"
 #include "apfstar/io/robot_file.hpp"
 #include "apfstar/io/urdf_file.hpp"
+#include "apfstar/registry/planners.hpp"
 #include "yaml_fields.hpp"
 
 namespace apfstar {

@@ -1,6 +1,5 @@
 #include "apfstar/planning/planner.hpp"
 
-#include "apfstar/baselines/ompl_planner.hpp"
 #include "apfstar/collision/motion_check.hpp"
 #include "planner_common.hpp"
 
@@ -56,20 +55,5 @@ void finish(PlanResult& r, const PlanBudget& budget) {
 }
 
 }  // namespace detail
-
-PlanResult plan(const Problem& problem) {
-  const std::string& name = problem.settings.name;
-  if (name == "apf") return plan_apf(problem);
-  if (name == "apf-joint") return plan_apf_joint(problem);
-  if (name == "astar") return plan_astar(problem);
-  if (name == "apf-astar") return plan_apf_astar(problem);
-  if (is_ompl_planner(name)) return plan_ompl(problem);
-  PlanResult r;
-  r.planner = name;
-  r.status = PlanStatus::kNoPath;
-  r.path = {problem.start};
-  r.message = "unknown planner '" + name + "'";
-  return r;
-}
 
 }  // namespace apfstar

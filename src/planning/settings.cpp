@@ -91,11 +91,4 @@ const std::vector<SettingKey>& planner_setting_keys() {
   return keys;
 }
 
-const std::vector<std::string>& planner_names() {
-  static const std::vector<std::string> names = {"apf-astar", "apf", "apf-joint", "astar",
-                                                 // OMPL baselines (baselines/ompl_planner.hpp)
-                                                 "rrt-connect", "prm", "rrt-star", "bit-star"};
-  return names;
-}
-
 }  // namespace apfstar

@@ -17,6 +17,7 @@
 #include "apfstar/collision/motion_check.hpp"
 #include "apfstar/core/error.hpp"
 #include "apfstar/io/atomic_file.hpp"
+#include "apfstar/io/scenario_problem.hpp"
 #include "apfstar/planning/problem.hpp"
 
 namespace {

@@ -8,7 +8,9 @@
 
 #include "apfstar/core/error.hpp"
 #include "apfstar/io/scenario_file.hpp"
+#include "apfstar/io/scenario_problem.hpp"
 #include "apfstar/planning/planner.hpp"
+#include "apfstar/registry/planners.hpp"
 #include "apfstar/trajectory/shortcut.hpp"
 #include "test_support.hpp"
 #include "trajectory/trajectory_fixtures.hpp"

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include "apfstar/core/error.hpp"
+#include "apfstar/io/scenario_problem.hpp"
 #include "apfstar/planning/problem.hpp"
 #include "test_support.hpp"
 

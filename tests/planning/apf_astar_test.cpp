@@ -1,5 +1,6 @@
 // `apf-astar`: the virtual-target rule, the paper's Experiment II, targets next to obstacles,
 // and the success rate on seeded random scenes shown solvable by an independent RRT-Connect.
+#include "apfstar/io/scenario_problem.hpp"
 #include "apfstar/planning/apf_astar.hpp"
 
 #include <gtest/gtest.h>
@@ -13,6 +14,7 @@
 #include "apfstar/planning/apf.hpp"
 #include "apfstar/planning/path_metrics.hpp"
 #include "apfstar/planning/planner.hpp"
+#include "apfstar/registry/planners.hpp"
 #include "planning/planning_fixtures.hpp"
 
 namespace apfstar {

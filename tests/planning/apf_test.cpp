@@ -5,6 +5,7 @@
 
 #include "apfstar/planning/path_metrics.hpp"
 #include "apfstar/planning/planner.hpp"
+#include "apfstar/registry/planners.hpp"
 #include "planning/planning_fixtures.hpp"
 
 namespace apfstar {

@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include "apfstar/planning/planner.hpp"
+#include "apfstar/registry/planners.hpp"
 #include "planning/planning_fixtures.hpp"
 
 namespace apfstar {

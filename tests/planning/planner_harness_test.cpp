@@ -12,6 +12,7 @@
 #include <string>
 
 #include "apfstar/planning/planner.hpp"
+#include "apfstar/registry/planners.hpp"
 #include "planning/planning_fixtures.hpp"
 
 namespace apfstar {

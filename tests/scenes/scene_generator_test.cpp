@@ -1,6 +1,7 @@
 // The scene generator: every kind's scenes satisfy the kind's definition
 // (scene_generator.hpp), their files read back to exactly the same scene through the scenario
 // parser and resolve_problem, and the output depends on (seed, kind, index) alone.
+#include "apfstar/io/scenario_problem.hpp"
 #include "apfstar/scenes/scene_generator.hpp"
 
 #include <gtest/gtest.h>

@@ -1,7 +1,7 @@
 // The apfstar digital twin: the robot's collision capsules and joint frames, the obstacles,
 // start and goal, the end-effector traces of one or more paths, and playback controls.
 // Everything the page shows comes from the JSON in <script id="apfstar-data"> (written by
-// src/io/view_page.cpp; docs/viewer.md describes the page, the data is documented there too).
+// src/viewer/view_page.cpp; docs/viewer.md describes the page, the data is documented there too).
 import * as THREE from 'three';
 import { OrbitControls } from 'three/examples/jsm/controls/OrbitControls.js';
 import { dhFrames, capsulesAt, capsuleClearances } from './kinematics.js';

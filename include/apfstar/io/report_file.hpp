@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "apfstar/io/scenario_file.hpp"
 #include "apfstar/planning/path_metrics.hpp"
 #include "apfstar/planning/problem.hpp"
 #include "apfstar/planning/result.hpp"

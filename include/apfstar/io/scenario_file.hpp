@@ -1,6 +1,7 @@
-// Scenario files (YAML or JSON; format in ../shared/INTERFACE.md and docs/file-formats.md):
+// Scenario files (YAML or JSON; the format is docs/file-formats.md):
 // robot, start, goal, obstacles, an optional tool and the planner section. Reading validates
-// everything that can be judged without kinematics; resolve_problem() does the rest.
+// everything that can be judged without kinematics; resolve_problem() (io/scenario_problem.hpp)
+// does the rest.
 #pragma once
 
 #include <optional>

@@ -1,4 +1,5 @@
-// The planners, each solve(problem) -> result with its settings in problem.settings.
+// Our planners, each solve(problem) -> result with its settings in problem.settings. plan() by
+// name, OMPL's baselines included, is registry/planners.hpp.
 #pragma once
 
 #include "apfstar/planning/problem.hpp"
@@ -14,8 +15,5 @@ namespace apfstar {
 [[nodiscard]] PlanResult plan_astar(const Problem& problem);
 /// The paper's hybrid: modified APF, A* toward a virtual target at each local minimum, APF again.
 [[nodiscard]] PlanResult plan_apf_astar(const Problem& problem);
-
-/// Dispatches on problem.settings.name (one of planner_names()).
-[[nodiscard]] PlanResult plan(const Problem& problem);
 
 }  // namespace apfstar

@@ -6,7 +6,6 @@
 #include <string>
 
 #include "apfstar/collision/collision_model.hpp"
-#include "apfstar/io/scenario_file.hpp"
 #include "apfstar/planning/settings.hpp"
 
 namespace apfstar {
@@ -19,11 +18,5 @@ struct Problem {
   Vec3 goal_position_m = Vec3::Zero();
   PlannerSettings settings;
 };
-
-/// Solves positions by IK (docs/paper-notes.md: "IK solution rule"; the goal's reference is the
-/// start, and among the goal's solutions the first collision-free one is taken), then validates:
-/// limits, obstacles through the base column, start or goal in collision. Raises InputError
-/// naming the scenario key and the colliding link and obstacle.
-[[nodiscard]] Problem resolve_problem(const Scenario& scenario);
 
 }  // namespace apfstar

@@ -99,7 +99,4 @@ struct SettingKey {
 /// Every key of the scenario's `planner` section.
 [[nodiscard]] const std::vector<SettingKey>& planner_setting_keys();
 
-/// The planner names `plan --planner` accepts.
-[[nodiscard]] const std::vector<std::string>& planner_names();
-
 }  // namespace apfstar

@@ -1,4 +1,4 @@
-#include "apfstar/planning/problem.hpp"
+#include "apfstar/io/scenario_problem.hpp"
 
 #include <sstream>
 

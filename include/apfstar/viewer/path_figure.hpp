@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-#include "apfstar/io/view_page.hpp"
+#include "apfstar/viewer/view_page.hpp"
 
 namespace apfstar {
 

@@ -1,6 +1,6 @@
 // Static path figures: the three projections with obstacles and traces, the joint-angle panels,
 // and the files (SVG always, PNG where rsvg-convert is installed), written atomically.
-#include "apfstar/io/path_figure.hpp"
+#include "apfstar/viewer/path_figure.hpp"
 
 #include <gtest/gtest.h>
 
@@ -9,6 +9,7 @@
 #include <functional>
 
 #include "apfstar/core/error.hpp"
+#include "apfstar/io/scenario_problem.hpp"
 #include "apfstar/planning/problem.hpp"
 #include "test_support.hpp"
 

@@ -2,7 +2,8 @@
 // self-contained and safe against text that would end its scripts, the start/goal rule, the
 // report reader's messages, and the size of the paper's Experiment II page. What the page does
 // in a browser is tested by tests/browser/viewer.test.mjs.
-#include "apfstar/io/view_page.hpp"
+#include "apfstar/io/scenario_problem.hpp"
+#include "apfstar/viewer/view_page.hpp"
 
 #include <gtest/gtest.h>
 

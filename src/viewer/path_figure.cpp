@@ -1,4 +1,4 @@
-#include "apfstar/io/path_figure.hpp"
+#include "apfstar/viewer/path_figure.hpp"
 
 #include "markup.hpp"
 

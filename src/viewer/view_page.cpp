@@ -1,4 +1,4 @@
-#include "apfstar/io/view_page.hpp"
+#include "apfstar/viewer/view_page.hpp"
 
 #include "markup.hpp"
 
@@ -12,6 +12,7 @@
 
 #include "apfstar/core/error.hpp"
 #include "apfstar/io/report_file.hpp"
+#include "apfstar/io/scenario_problem.hpp"
 #include "apfstar/planning/problem.hpp"
 #include "yaml_fields.hpp"
 
