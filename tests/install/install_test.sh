@@ -4,8 +4,8 @@
 # and prints Experiment II's certified path.
 # Usage: install_test.sh BUILD_DIR SOURCE_DIR
 set -euo pipefail
-build="$1"
-src="$2"
+build="$(cd "$1" && pwd)"
+src="$(cd "$2" && pwd)"
 work="$(mktemp -d)"
 trap 'rm -rf "$work"' EXIT
 prefix="$work/prefix"
