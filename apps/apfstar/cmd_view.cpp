@@ -56,12 +56,9 @@ Kind classify(const std::string& file, nlohmann::json& report) {
   const auto first = text.find_first_not_of(" \t\r\n");
   if (first == std::string::npos) throw InputError(file + ": the file is empty");
   if (text.compare(first, 3, "q1,") == 0) return Kind::kPathCsv;
-  if (text[first] == '{') {
-    nlohmann::json j = nlohmann::json::parse(text, nullptr, /*allow_exceptions=*/false);
-    if (j.is_object() && j.contains("path")) {
-      report = std::move(j);
-      return Kind::kReport;
-    }
+  if (auto j = parse_report_json(text, file)) {
+    report = std::move(*j);
+    return Kind::kReport;
   }
   return Kind::kScenario;
 }

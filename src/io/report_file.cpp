@@ -207,13 +207,22 @@ Scenario scenario_of_report(const nlohmann::json& report, const std::string& rep
   }
 }
 
+std::optional<nlohmann::json> parse_report_json(const std::string& text, const std::string& file) {
+  const auto first = text.find_first_not_of(" \t\r\n");
+  if (first == std::string::npos || text[first] != '{') return std::nullopt;
+  nlohmann::json j;
+  try {
+    j = io::parse_json_unique_keys(text, file);
+  } catch (const nlohmann::json::exception&) {
+    return std::nullopt;  // not JSON: YAML in flow style, say (the caller reads it as such)
+  }
+  if (!j.is_object() || !j.contains("path")) return std::nullopt;
+  return j;
+}
+
 Scenario load_scenario_or_report(const std::string& file) {
   const std::string text = io::read_text_file(file);
-  const auto first = text.find_first_not_of(" \t\r\n");
-  if (first != std::string::npos && text[first] == '{') {
-    const nlohmann::json j = nlohmann::json::parse(text, nullptr, /*allow_exceptions=*/false);
-    if (j.is_object() && j.contains("path")) return scenario_of_report(j, file);
-  }
+  if (const auto report = parse_report_json(text, file)) return scenario_of_report(*report, file);
   return parse_scenario_text(text, file);
 }
 

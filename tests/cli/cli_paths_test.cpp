@@ -116,6 +116,21 @@ TEST(CliPaths, RegressionAReportFolderCopiedAnywhereStillExportsViewsAndChecks) 
   EXPECT_TRUE(j["starts_at_start"].get<bool>());
 }
 
+// A report with a key given twice means two different things to two readers: every command that
+// reads a report refuses it, view and check as export does (E-FILE-07).
+TEST(CliPaths, ViewAndCheckRefuseAReportWithADuplicateKey) {
+  const std::string dir = planned("paths_duplicate");
+  std::string text = test::slurp(dir + "/plan/report.json");
+  text.insert(1, "\"planner\": \"x\",");
+  write(dir + "/twice.json", text);
+  const auto v = run_apfstar("view " + dir + "/twice.json --out " + dir + "/v.html");
+  EXPECT_EQ(v.status, 2) << v.err;
+  EXPECT_NE(v.err.find("the key 'planner' is given twice"), std::string::npos) << v.err;
+  const auto c = run_apfstar("check " + dir + "/twice.json --path " + dir + "/plan/path.csv");
+  EXPECT_EQ(c.status, 2) << c.err;
+  EXPECT_NE(c.err.find("the key 'planner' is given twice"), std::string::npos) << c.err;
+}
+
 TEST(CliPaths, ReportsKeepTheCommandLineSettingsTheyWerePlannedWith) {
   const std::string dir = test::temp_dir("paths_settings");
   const auto r =

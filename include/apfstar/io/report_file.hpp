@@ -3,6 +3,7 @@
 #pragma once
 
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -63,6 +64,11 @@ void add_scenario_sources(nlohmann::json& report, const Scenario& scenario,
 /// applied; for a report without them (written before they existed), the file its `scenario`
 /// names, as written or else beside the report. Raises InputError naming `report_file`.
 [[nodiscard]] Scenario scenario_of_report(const nlohmann::json& report, const std::string& report_file);
+
+/// The report in `text` when it is one (a JSON object with a `path`), parsed with every key
+/// given once (a key given twice is an InputError naming it and its line); nullopt when the text
+/// is not JSON or not a report (a scenario, a path.csv).
+[[nodiscard]] std::optional<nlohmann::json> parse_report_json(const std::string& text, const std::string& file);
 
 /// A scenario file, or a report.json standing for the scenario it carries (scenario_of_report).
 [[nodiscard]] Scenario load_scenario_or_report(const std::string& file);
