@@ -67,11 +67,7 @@ int run(const Options& o) {
   const std::vector<Joints> path = read_path_file(o.path);
   // Judged as view and export judge it (planning/path_verdict.hpp); a collision is check's answer
   // (exit 1), the rest is bad input. Start and goal are reported where the scenario resolves.
-  std::optional<Problem> problem;
-  try {
-    problem = resolve_problem(s);
-  } catch (const InputError&) {
-  }
+  const std::optional<Problem> problem = resolve_problem_if_possible(s);
   const PathVerdict verdict = problem ? judge_path(*problem, path) : judge_path(model, path);
   require_path(verdict, model, o.path, PathUse::kCheck);
   const PathCheck& c = verdict.segments;

@@ -80,13 +80,8 @@ bool same_sources(const Scenario& a, const Scenario& b) {
 /// leaves the limits, does not start at the start or is not collision-free; its outcome on the page
 /// is the measured one, whatever a report says of itself.
 void judge_paths(const Scenario& scenario, std::vector<ViewPath>& paths) {
-  std::optional<Problem> problem;
-  try {
-    problem = resolve_problem(scenario);
-  } catch (const InputError&) {
-    // The scene is still shown (with the reason on the page); paths are judged without a start
-    // and goal: limits and every segment.
-  }
+  // A scene whose start or goal does not resolve is still shown (with the reason on the page).
+  const std::optional<Problem> problem = resolve_problem_if_possible(scenario);
   const CollisionModel& model = problem ? *problem->model : CollisionModel(scenario.robot, scenario.obstacles, scenario.tool);
   for (ViewPath& v : paths) {
     const PathVerdict verdict = problem ? judge_path(*problem, v.path) : judge_path(model, v.path);

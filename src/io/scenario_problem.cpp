@@ -87,4 +87,12 @@ Problem resolve_problem(const Scenario& scenario) {
   return p;
 }
 
+std::optional<Problem> resolve_problem_if_possible(const Scenario& scenario) {
+  try {
+    return resolve_problem(scenario);
+  } catch (const InputError&) {
+    return std::nullopt;
+  }
+}
+
 }  // namespace apfstar
