@@ -126,7 +126,7 @@ returned path is re-certified before it counts. `iterations` counts the motion c
 | --- | --- | --- |
 | `time_limit_s` | 10 | OMPL's termination condition; simplification runs within what is left (at least one round) |
 | `seed` | 1 | seeds OMPL's generator before every run |
-| `clearance_margin_m` | 0 | clearance kept by every state and segment |
+| `clearance_margin_m` | 0.005 | clearance kept by every state and segment (docs/planners.md, "Safety defaults") |
 | `ompl_simplify` | 1 | 1: OMPL's PathSimplifier (vertex reduction, shortcuts, B-spline smoothing) on the found path; 0: the path as found |
 | `ompl_range_rad` | 0 | extension distance of rrt-connect and rrt-star (rad); 0: OMPL's default (0.2 x the space's diagonal) |
 | `ompl_first_solution` | 0 | 1: prm, rrt-star and bit-star stop at their first path; 0: they refine it until `time_limit_s` (OMPL's default) |
