@@ -1,5 +1,6 @@
 // The repository stands alone: every test reads its data from inside the clone (issue 14, item
-// 11: four tests used to read ../shared/examples and failed in a clone without it).
+// 11: four tests used to read the examples from a folder beside the repository and failed in a
+// clone without it).
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -25,15 +26,19 @@ TEST(TestData, TheDataFoldersExistInsideTheRepository) {
   }
 }
 
+/// The folder beside the repository that the tests once read (spelled in two pieces so that this
+/// file does not name it itself).
+const std::string kBeside = std::string("..") + "/shared";
+
 TEST(TestData, NoTestNamesAFolderBesideTheRepository) {
   int files = 0;
   for (const auto& e : fs::recursive_directory_iterator(test::source_path("tests"))) {
-    if (!e.is_regular_file() || e.path().filename() == "test_data_test.cpp") continue;
+    if (!e.is_regular_file()) continue;
     const std::string ext = e.path().extension().string();
     if (ext != ".cpp" && ext != ".hpp" && ext != ".mjs" && ext != ".txt") continue;
     ++files;
     const std::string text = test::slurp(e.path().string());
-    EXPECT_EQ(text.find("../shared"), std::string::npos) << e.path();
+    EXPECT_EQ(text.find(kBeside), std::string::npos) << e.path();
   }
   EXPECT_GT(files, 20);
 }

@@ -82,7 +82,9 @@ bool same_sources(const Scenario& a, const Scenario& b) {
 void judge_paths(const Scenario& scenario, std::vector<ViewPath>& paths) {
   // A scene whose start or goal does not resolve is still shown (with the reason on the page).
   const std::optional<Problem> problem = resolve_problem_if_possible(scenario);
-  const CollisionModel& model = problem ? *problem->model : CollisionModel(scenario.robot, scenario.obstacles, scenario.tool);
+  std::optional<CollisionModel> own;  // only when there is no problem's model to use
+  if (!problem) own.emplace(scenario.robot, scenario.obstacles, scenario.tool);
+  const CollisionModel& model = problem ? *problem->model : *own;
   for (ViewPath& v : paths) {
     const PathVerdict verdict = problem ? judge_path(*problem, v.path) : judge_path(model, v.path);
     require_path(verdict, model, v.source, PathUse::kView);

@@ -14,6 +14,9 @@ namespace apfstar::io {
 /// `s` without surrounding spaces, tabs and line ends.
 [[nodiscard]] std::string_view trimmed(std::string_view s);
 
+/// The pieces of `s` between `sep`s (empty pieces kept; one piece when there is none).
+[[nodiscard]] std::vector<std::string> split(const std::string& s, char sep);
+
 /// The whole of `text` as a finite number, with no surrounding whitespace; false otherwise.
 [[nodiscard]] bool parse_finite(std::string_view text, double& v);
 

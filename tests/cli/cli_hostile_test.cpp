@@ -218,6 +218,15 @@ TEST(Hostile, LongMessageWasCutAt512Bytes) {
   EXPECT_GT(r.err.size(), 512u);
 }
 
+/// Why the out-of-memory tests cannot run the binary under an address-space limit here (empty
+/// when they can): another wrapper (valgrind) already, or no prlimit. Unused under ASan, which
+/// skips them before.
+[[maybe_unused]] std::string why_no_memory_limit() {
+  if (std::getenv("APFSTAR_WRAPPER") != nullptr) return "runs under a wrapper already";
+  if (std::system("prlimit --version >/dev/null 2>&1") != 0) return "no prlimit";
+  return "";
+}
+
 // #14.7: out of memory (and any internal error) shared exit 2 with bad input; it is exit 3.
 // An allowed input (a point-cloud obstacle of 100,000 points: about 200 MB at its peak while
 // yaml-cpp holds the document) under an address space too small for it (150 MB, enough for the
@@ -226,8 +235,7 @@ TEST(Hostile, OutOfMemorySharedExitTwoWithBadInput) {
 #if defined(__SANITIZE_ADDRESS__)
   GTEST_SKIP() << "AddressSanitizer reserves more address space than the limit";
 #else
-  if (std::getenv("APFSTAR_WRAPPER") != nullptr) GTEST_SKIP() << "runs under a wrapper already";
-  if (std::system("prlimit --version >/dev/null 2>&1") != 0) GTEST_SKIP() << "no prlimit";
+  if (const std::string why = why_no_memory_limit(); !why.empty()) GTEST_SKIP() << why;
   const Folder f("oom");
   {
     std::ofstream big(f.dir + "/big.yaml");
@@ -261,8 +269,7 @@ TEST(Hostile, OutOfMemoryInTheUrdfParserWasReportedAsAnInvalidUrdf) {
 #if defined(__SANITIZE_ADDRESS__)
   GTEST_SKIP() << "AddressSanitizer reserves more address space than the limit";
 #else
-  if (std::getenv("APFSTAR_WRAPPER") != nullptr) GTEST_SKIP() << "runs under a wrapper already";
-  if (std::system("prlimit --version >/dev/null 2>&1") != 0) GTEST_SKIP() << "no prlimit";
+  if (const std::string why = why_no_memory_limit(); !why.empty()) GTEST_SKIP() << why;
   const Folder f("oom_urdf");
   {
     std::ofstream big(f.dir + "/big.urdf");
