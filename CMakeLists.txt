@@ -60,6 +60,7 @@ endif()
 #   apfstar::core      core, robot, kinematics, geometry, collision, planning, trajectory (Eigen)
 #   apfstar::ompl      baselines: OMPL's planners on our collision model
 #   apfstar::registry  every planner by name, ours and OMPL's (registry/planners.hpp)
+#   apfstar::pipeline  plan, certify, shorten, time: one function, one result (pipeline/pipeline.hpp)
 #   apfstar::scenes    generated scenes
 #   apfstar::io        scenario, robot (YAML, URDF), report and export files (yaml-cpp, json, urdfdom)
 #   apfstar::viewer    the browser page (three.js bundled at build time)
@@ -89,18 +90,19 @@ apfstar_layer(core DIRS core robot kinematics geometry collision planning trajec
 apfstar_layer(ompl DIRS baselines PUBLIC apfstar_core PRIVATE ${APFSTAR_OMPL_LIBRARY})
 target_include_directories(apfstar_ompl SYSTEM PRIVATE ${OMPL_INCLUDE_DIR})
 apfstar_layer(registry DIRS registry PUBLIC apfstar_core PRIVATE apfstar_ompl)
+apfstar_layer(pipeline DIRS pipeline PUBLIC apfstar_core PRIVATE apfstar_registry)
 apfstar_layer(scenes DIRS scenes PUBLIC apfstar_core)
-apfstar_layer(io DIRS io PUBLIC apfstar_core nlohmann_json::nlohmann_json
+apfstar_layer(io DIRS io PUBLIC apfstar_core apfstar_pipeline nlohmann_json::nlohmann_json
               PRIVATE apfstar_registry yaml-cpp PkgConfig::URDFDOM PkgConfig::TINYXML)
 # The browser viewer's page (viewer/CMakeLists.txt), compiled into apfstar::viewer as bytes.
 add_subdirectory(viewer)
 apfstar_layer(viewer DIRS viewer PUBLIC apfstar_io PRIVATE apfstar_viewer_page)
 target_include_directories(apfstar_viewer PRIVATE ${PROJECT_SOURCE_DIR}/src/io)  # io's private helpers
-apfstar_layer(bench DIRS bench PUBLIC apfstar_io PRIVATE apfstar_registry apfstar_scenes apfstar_ompl)
+apfstar_layer(bench DIRS bench PUBLIC apfstar_io apfstar_pipeline PRIVATE apfstar_registry apfstar_scenes apfstar_ompl)
 
 # Everything, for the tool, the tests and the benchmarks.
 add_library(apfstar_lib INTERFACE)
-target_link_libraries(apfstar_lib INTERFACE apfstar_core apfstar_ompl apfstar_registry apfstar_scenes apfstar_io
+target_link_libraries(apfstar_lib INTERFACE apfstar_core apfstar_ompl apfstar_registry apfstar_pipeline apfstar_scenes apfstar_io
                                             apfstar_viewer apfstar_bench yaml-cpp)
 
 include(GNUInstallDirs)
@@ -121,7 +123,7 @@ include(CMakePackageConfigHelpers)
 set_target_properties(apfstar_options PROPERTIES EXPORT_NAME options)
 set_target_properties(apfstar_viewer_page PROPERTIES EXPORT_NAME viewer_page)
 install(TARGETS apfstar RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
-install(TARGETS apfstar_core apfstar_ompl apfstar_registry apfstar_scenes apfstar_io apfstar_viewer apfstar_bench
+install(TARGETS apfstar_core apfstar_ompl apfstar_registry apfstar_pipeline apfstar_scenes apfstar_io apfstar_viewer apfstar_bench
                 apfstar_viewer_page apfstar_options
         EXPORT apfstarTargets ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
 install(DIRECTORY include/apfstar DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})

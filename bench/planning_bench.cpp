@@ -23,7 +23,7 @@
 #include "apfstar/planning/path_metrics.hpp"
 #include "apfstar/planning/planner.hpp"
 #include "apfstar/registry/planners.hpp"
-#include "apfstar/trajectory/shortcut.hpp"
+#include "apfstar/trajectory/shortening.hpp"
 #include "bench_support.hpp"
 
 namespace {
@@ -55,7 +55,7 @@ const std::vector<Joints>& near_configurations() {
 void BM_Plan(benchmark::State& state, const char* planner) {
   Problem p = bench::paper_experiment2();
   p.settings.name = planner;
-  p.settings.max_iterations = state.range(0);
+  p.settings.budget.max_iterations = state.range(0);
   PlanResult r;
   for (auto _ : state) {
     r = plan(p);
@@ -100,7 +100,7 @@ BENCHMARK(BM_PlanAndShorten)->Unit(benchmark::kMicrosecond)->Repetitions(5)->Rep
 
 void BM_PotentialGradient(benchmark::State& state) {
   const Problem& p = bench::paper_experiment2();
-  const JointPotential u(*p.model, p.goal, p.goal_position_m, potential_params(p.settings));
+  const JointPotential u(*p.model, p.goal, p.goal_position_m, p.settings.field);
   const auto& qs = near_configurations();
   std::size_t i = 0;
   Joints g;
@@ -114,8 +114,8 @@ BENCHMARK(BM_PotentialGradient)->Repetitions(5)->ReportAggregatesOnly(true);
 void BM_ModifiedApfStep(benchmark::State& state) {
   const Problem& p = bench::paper_experiment2();
   const CollisionModel& model = *p.model;
-  const JointPotential u(model, p.goal, p.goal_position_m, potential_params(p.settings));
-  const double step = deg_to_rad(p.settings.step_deg);
+  const JointPotential u(model, p.goal, p.goal_position_m, p.settings.field);
+  const double step = deg_to_rad(p.settings.descent.step_deg);
   const auto& qs = near_configurations();
   std::size_t i = 0;
   Joints g;
@@ -131,8 +131,8 @@ BENCHMARK(BM_ModifiedApfStep)->Repetitions(5)->ReportAggregatesOnly(true);
 void BM_ClassicalApfStep(benchmark::State& state) {
   const Problem& p = bench::paper_experiment2();
   const CollisionModel& model = *p.model;
-  const CartesianPotential field(model.obstacles(), p.goal_position_m, potential_params(p.settings));
-  const double step = deg_to_rad(p.settings.step_deg);
+  const CartesianPotential field(model.obstacles(), p.goal_position_m, p.settings.field);
+  const double step = deg_to_rad(p.settings.descent.step_deg);
   const auto& qs = near_configurations();
   std::size_t i = 0;
   for (auto _ : state) {

@@ -13,7 +13,7 @@
 #include "apfstar/planning/path_metrics.hpp"
 #include "apfstar/planning/planner.hpp"
 #include "apfstar/registry/planners.hpp"
-#include "apfstar/trajectory/shortcut.hpp"
+#include "apfstar/trajectory/shortening.hpp"
 #include "apfstar/trajectory/time_parameterization.hpp"
 #include "bench_support.hpp"
 
@@ -37,11 +37,11 @@ const Experiment2& experiment2() {
     x.raw = plan(x.problem).path;
     x.raw_metrics = measure_path(*x.problem.model, x.raw, x.problem.goal_position_m);
     PlannerSettings no_smoothing = x.problem.settings;
-    no_smoothing.smoothing_deviation_deg = 0.0;
+    no_smoothing.shortening.smoothing_deviation_deg = 0.0;
     x.shortened = shorten_path(*x.problem.model, x.raw, x.raw_metrics, no_smoothing).path;
     x.final_path = shorten_path(*x.problem.model, x.raw, x.raw_metrics, x.problem.settings).path;
     x.timing.motion.margin_m =
-        clearance_to_keep_m(x.raw_metrics.min_clearance_m, x.problem.settings);
+        clearance_to_keep_m(x.raw_metrics.min_clearance_m, x.problem.settings.shortening, x.problem.settings.clearance_margin_m);
     return x;
   }();
   return e;
@@ -63,7 +63,7 @@ BENCHMARK(BM_ShortenAndTimeExperiment2)->Unit(benchmark::kMicrosecond);
 void BM_ShortcutExperiment2(benchmark::State& state) {
   const Experiment2& e = experiment2();
   ShortcutSettings s;
-  s.random_attempts = static_cast<int>(e.problem.settings.shortcut_attempts);
+  s.random_attempts = static_cast<int>(e.problem.settings.shortening.shortcut_attempts);
   s.seed = e.problem.settings.seed;
   s.motion.margin_m = e.timing.motion.margin_m;
   for (auto _ : state)
@@ -74,7 +74,7 @@ BENCHMARK(BM_ShortcutExperiment2)->Unit(benchmark::kMicrosecond);
 void BM_SmoothExperiment2(benchmark::State& state) {
   const Experiment2& e = experiment2();
   SmoothingSettings s;
-  s.deviation_rad = deg_to_rad(e.problem.settings.smoothing_deviation_deg);
+  s.deviation_rad = deg_to_rad(e.problem.settings.shortening.smoothing_deviation_deg);
   s.motion.margin_m = e.timing.motion.margin_m;
   for (auto _ : state)
     benchmark::DoNotOptimize(smooth_path(*e.problem.model, e.shortened, s).path.size());

@@ -91,9 +91,16 @@ re-certification (it is then counted as a failure and printed on stderr), 2 for 
   simplified by OMPL's PathSimplifier (`ompl_simplify = 1`), inside its time budget. Every planner
   has the defaults of `docs/file-formats.md` (time budget 10 s) and runs on the same scenes in the
   same process, scene by scene.
-- **Success** is re-checked by the bench, not taken from the planner: the path starts at the
-  start, stays within the joint limits, every segment is certified collision-free
-  (`check_path`), and it ends at the goal (within `goal_tolerance_m`).
+- **The path measured** is the one `apfstar plan` returns: every run goes through the same
+  pipeline (`include/apfstar/pipeline/pipeline.hpp`: plan, certify, shorten and smooth, time), so
+  path lengths and clearances are the final path's, for every planner alike (OMPL's paths too,
+  after OMPL's own simplification); `runs` keep the planner's own length as `raw_path_length_m`.
+  `apfstar bench --raw` measures the planners' paths as found.
+- **Success** is re-checked by the bench, not taken from the planner: both the planner's path and
+  the final path start at the start, stay within the joint limits, have every segment certified
+  collision-free with the scene's `clearance_margin_m`, and end at the goal (within
+  `goal_tolerance_m`): `certification_failure` in `include/apfstar/planning/path_verdict.hpp`,
+  the one re-certification that the OMPL baselines and the tests use too.
 - **Statistics** per kind and planner: success rate over all runs; median and 95th percentile of
   the planning time over all runs (failures included, at the time they took); median
   end-effector path length, joint-space path length and minimum clearance over the successful
@@ -102,7 +109,7 @@ re-certification (it is then counted as a failure and printed on stderr), 2 for 
 - **Targets** (issue #5), per kind and over all scenes, on paired scenes: apf-astar solves at
   least 99% of the scenes rrt-connect solves; on the scenes both solve, apf-astar's median
   planning time is below rrt-connect's and its median end-effector path is no longer than
-  rrt-connect's simplified one. The bench prints each as met or **NOT MET**.
+  rrt-connect's (both final paths). The bench prints each as met or **NOT MET**.
 - **Micro-benchmarks** (`bench/suite_bench.cpp`, Google Benchmark): on the Experiment II scene,
   forward kinematics (flange; all frames), closed-form IK of a pose and the position rule, one
   configuration's clearance, one certified segment (2 deg, an APF step; and 30 deg), one

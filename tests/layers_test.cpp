@@ -22,7 +22,7 @@ const std::map<std::string, std::string>& layer_of_folder() {
   static const std::map<std::string, std::string> m = {
       {"core", "core"},           {"robot", "core"},       {"kinematics", "core"}, {"geometry", "core"},
       {"collision", "core"},      {"planning", "core"},    {"trajectory", "core"}, {"baselines", "ompl"},
-      {"registry", "registry"},   {"scenes", "scenes"},    {"io", "io"},           {"viewer", "viewer"},
+      {"registry", "registry"},   {"pipeline", "pipeline"},  {"scenes", "scenes"},    {"io", "io"},           {"viewer", "viewer"},
       {"bench", "bench"}};
   return m;
 }
@@ -32,10 +32,11 @@ const std::map<std::string, std::set<std::string>>& allowed() {
       {"core", {"core"}},
       {"ompl", {"core", "ompl"}},
       {"registry", {"core", "ompl", "registry"}},
+      {"pipeline", {"core", "registry", "pipeline"}},
       {"scenes", {"core", "scenes"}},
-      {"io", {"core", "registry", "io"}},
-      {"viewer", {"core", "registry", "io", "viewer"}},
-      {"bench", {"core", "ompl", "registry", "scenes", "io", "bench"}}};
+      {"io", {"core", "registry", "pipeline", "io"}},
+      {"viewer", {"core", "registry", "pipeline", "io", "viewer"}},
+      {"bench", {"core", "ompl", "registry", "pipeline", "scenes", "io", "bench"}}};
   return m;
 }
 

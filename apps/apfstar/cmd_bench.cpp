@@ -11,6 +11,7 @@
 #include <unistd.h>
 
 #include "apfstar/bench/bench_runner.hpp"
+#include "apfstar/bench/bench_writers.hpp"
 #include "apfstar/core/error.hpp"
 #include "apfstar/io/atomic_file.hpp"
 #include "cli.hpp"
@@ -29,6 +30,7 @@ struct Options {
   double time_limit_s = 0.0;
   std::vector<std::string> settings;
   bool quiet = false;
+  bool raw = false;
   const CLI::Option* count_option = nullptr;
   const CLI::Option* seed_option = nullptr;
   const CLI::Option* kind_option = nullptr;
@@ -100,6 +102,7 @@ void print_progress(const BenchProgress& p) {
 
 int run(const Options& o) {
   BenchOptions bench;
+  bench.pipeline.shorten = !o.raw;
   // Every output location is checked before the work (nothing written on bad input).
   check_output_folder(o.out);
   for (const char* f : {"bench.md", "bench.csv", "bench-runs.csv", "bench.json"}) check_output_file(o.out + "/" + f);
@@ -187,6 +190,8 @@ void add_bench(CLI::App& app, Action& action) {
   o->time_option = sub->add_option("--time-limit-s", o->time_limit_s, "Time budget of every run (default: each scene's, 10 s)");
   sub->add_option("--set", o->settings, "KEY=VALUE planner setting for every run (repeatable)");
   sub->add_flag("--quiet", o->quiet, "No progress bar on stderr");
+  sub->add_flag("--raw", o->raw,
+                "Measure the planners' paths as found, not shortened and smoothed as `plan` reports them");
   sub->callback([o, &action] { action = [o] { return run(*o); }; });
 }
 

@@ -50,8 +50,8 @@ int run(const Options& o) {
   PlannerSettings limits;  // the same checks as plan's --speed and --rate-hz
   if (o.speed) apply_planner_setting(limits, "speed_scale", *o.speed, "--speed");
   if (o.rate_hz) apply_planner_setting(limits, "sample_rate_hz", *o.rate_hz, "--rate-hz");
-  if (o.speed) report.timing.speed_scale = limits.speed_scale;
-  if (o.rate_hz) report.timing.sample_rate_hz = limits.sample_rate_hz;
+  if (o.speed) report.timing.speed_scale = limits.trajectory.speed_scale;
+  if (o.rate_hz) report.timing.sample_rate_hz = limits.trajectory.sample_rate_hz;
 
   // The report's own scenario (embedded), or the one given; the path must be one a successful
   // plan of it could have returned, or nothing is exported.

@@ -41,7 +41,7 @@ struct Run {
 Run run_one(const std::string& scenario_file, const std::string& planner, const Options& o) {
   Scenario s = load_scenario(scenario_file);
   s.planner.name = planner;
-  s.planner.max_iterations = o.max_iterations;
+  s.planner.budget.max_iterations = o.max_iterations;
   Run r;
   r.scenario = scenario_file;
   r.spec = s;

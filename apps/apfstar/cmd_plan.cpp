@@ -1,6 +1,5 @@
 // apfstar plan: plan one scenario; summary on stdout, DIR/report.json and DIR/path.csv. The
 // planner's path is shortened and smoothed (docs/trajectories.md) unless --raw.
-#include <chrono>
 #include <cstdio>
 #include <iostream>
 #include <memory>
@@ -13,10 +12,8 @@
 #include "apfstar/io/scenario_file.hpp"
 #include "apfstar/io/scenario_problem.hpp"
 #include "apfstar/viewer/view_page.hpp"
-#include "apfstar/planning/planner.hpp"
+#include "apfstar/pipeline/pipeline.hpp"
 #include "apfstar/registry/planners.hpp"
-#include "apfstar/trajectory/shortcut.hpp"
-#include "apfstar/trajectory/time_parameterization.hpp"
 #include "cli.hpp"
 
 namespace apfstar::cli {
@@ -37,42 +34,6 @@ struct Options {
   std::optional<std::string> rate_hz;
   std::optional<std::string> exports;
 };
-
-/// The path to report: the planner's, shortened and smoothed when it reached the goal.
-FinalPath final_path(const Problem& problem, const PlanResult& result, const PathMetrics& raw_metrics, bool raw) {
-  const PlannerSettings& ps = problem.settings;
-  FinalPath f{result.path, raw_metrics, nlohmann::json::object()};
-  f.shortening["applied"] = false;
-  if (raw) {
-    f.shortening["reason"] = "--raw: the planner's path as found";
-    return f;
-  }
-  if (!result.success() || !raw_metrics.collision_free) {
-    f.shortening["reason"] = "the planner did not reach the goal: its partial path is reported as found";
-    return f;
-  }
-  const auto t0 = std::chrono::steady_clock::now();
-  const ShortenedPath s = shorten_path(*problem.model, result.path, raw_metrics, ps);
-  const double time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  const PathMetrics m = measure_path(*problem.model, s.path, problem.goal_position_m);
-  if (!m.collision_free) {  // cannot happen (every new segment is certified); never report it
-    f.shortening["reason"] = "the shortened path failed its re-check: the planner's path is reported";
-    return f;
-  }
-  f.path = s.path;
-  f.metrics = m;
-  f.shortening = {{"applied", true},
-                  {"time_s", time_s},
-                  {"shortcut_attempts", ps.shortcut_attempts},
-                  {"seed", ps.seed},
-                  {"random_shortcuts", s.shortcut.random_accepted},
-                  {"greedy_shortcuts", s.shortcut.greedy_accepted},
-                  {"smoothing_deviation_deg", ps.smoothing_deviation_deg},
-                  {"smoothed_corners", s.smoothing.smoothed_corners},
-                  {"kept_corners", s.smoothing.kept_corners},
-                  {"clearance_kept_m", s.clearance_kept_m}};
-  return f;
-}
 
 int run(const Options& o) {
   if (o.exports && o.exports->find_first_not_of(" ,") == std::string::npos) {
@@ -106,43 +67,22 @@ int run(const Options& o) {
     apply(kv.substr(0, eq), kv.substr(eq + 1), "--set " + kv.substr(0, eq));
   }
   const Problem problem = resolve_problem(scenario);
-  // The trajectory's sample count is capped (docs/errors.md, E-LIM-13); any path takes at least
-  // this long, so a count past the cap is refused before planning, not after.
-  check_trajectory_samples(min_duration_s(joint_limits(problem.model->robot(), ps.speed_scale), problem.start,
-                                          problem.goal),
-                           ps.sample_rate_hz, /*at_least=*/true);
-  const PlanResult result = plan(problem);
-  const PathMetrics raw_metrics = measure_path(*problem.model, result.path, problem.goal_position_m);
-  const FinalPath final = final_path(problem, result, raw_metrics, o.raw);
-  const PathMetrics& metrics = final.metrics;
-  nlohmann::json report = report_json(problem, result, raw_metrics, o.scenario, final);
+  // The trajectory's sample count is capped (docs/errors.md, E-LIM-13): refused before planning.
+  check_trajectory_size(problem);
+  PipelineOptions options;
+  options.shorten = !o.raw;
+  const PipelineResult result = run_pipeline(problem, options);
+  const PathMetrics& metrics = result.metrics;
+  const PathMetrics& raw_metrics = result.raw;
+  nlohmann::json report = report_json(problem, result, o.scenario);
   add_scenario_sources(report, scenario, overrides);
-  const bool success = report["success"].get<bool>();
-  // The timed trajectory along the final path (docs/trajectories.md), for a path that reaches the goal.
-  std::optional<TimedPath> timed;
-  TimingSettings timing;
-  if (success) {
-    timing.speed_scale = ps.speed_scale;
-    timing.sample_rate_hz = ps.sample_rate_hz;
-    timing.blend_deviation_rad = deg_to_rad(ps.blend_deviation_deg);
-    timing.motion.margin_m = clearance_to_keep_m(raw_metrics.min_clearance_m, ps);
-    const auto t0 = std::chrono::steady_clock::now();
-    timed = plan_trajectory(*problem.model, final.path, timing);
-    const double time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    add_trajectory(report, *timed, timing, joint_limits(problem.model->robot(), timing.speed_scale), time_s);
-  }
+  const bool success = result.success();
+  const std::optional<TimedPath>& timed = result.trajectory;
+  const TimingSettings& timing = result.timing;
   // Exports beside the report (computed before anything is written: a failure writes nothing).
   std::vector<std::pair<std::string, std::string>> export_files;
   if (timed && !exports.empty()) {
-    ExportSource source;
-    source.model = problem.model.get();
-    source.path = final.path;
-    source.trajectory = timed->trajectory;
-    source.timing = timing;
-    source.clearance_m = timing.motion.margin_m;
-    source.planner = result.planner;
-    source.scenario = o.scenario;
-    source.report = o.out + "/report.json";
+    const ExportSource source = export_source(problem, result, o.scenario, o.out + "/report.json");
     nlohmann::json names = nlohmann::json::array();
     for (const ExportFormat f : exports) {
       export_files.emplace_back(o.out + "/" + export_file_name(f), export_text(f, source));
@@ -154,7 +94,7 @@ int run(const Options& o) {
   ensure_directory(o.out);
   const std::string report_path = o.out + "/report.json", csv_path = o.out + "/path.csv";
   write_file_atomically(report_path, report.dump(2) + "\n");
-  write_file_atomically(csv_path, path_csv(final.path));
+  write_file_atomically(csv_path, path_csv(result.path));
   for (const auto& [file, text] : export_files) write_file_atomically(file, text);
   std::string view_note;
   if (!o.no_view) {
@@ -172,19 +112,18 @@ int run(const Options& o) {
   if (o.json) {
     std::cout << report.dump(2) << "\n";
   } else {
-    std::printf("%s on %s: %s\n", result.planner.c_str(), o.scenario.c_str(),
+    std::printf("%s on %s: %s\n", result.planner.planner.c_str(), o.scenario.c_str(),
                 success ? "reached the goal" : "no path to the goal");
-    std::printf("  %s\n", result.message.c_str());
-    const bool shortened = final.shortening["applied"].get<bool>();
+    std::printf("  %s\n", result.planner.message.c_str());
+    const ShorteningOutcome& sh = result.shortening;
+    const bool shortened = sh.applied;
     std::printf("  path length %.4f m (end effector), %.4f rad (joints), %d waypoints%s\n", metrics.path_length_m,
                 metrics.joint_path_length_rad, metrics.waypoints, shortened ? " (shortened and smoothed)" : "");
     if (shortened) {
-      const nlohmann::json& sh = final.shortening;
       std::printf("  planner's raw path %.4f m, %.4f rad, %d waypoints; %d random and %d greedy shortcuts, %d corners "
                   "smoothed (%d kept), clearance kept %.4f m\n",
                   raw_metrics.path_length_m, raw_metrics.joint_path_length_rad, raw_metrics.waypoints,
-                  sh["random_shortcuts"].get<int>(), sh["greedy_shortcuts"].get<int>(),
-                  sh["smoothed_corners"].get<int>(), sh["kept_corners"].get<int>(), sh["clearance_kept_m"].get<double>());
+                  sh.random_shortcuts, sh.greedy_shortcuts, sh.smoothed_corners, sh.kept_corners, sh.clearance_kept_m);
     } else {
       std::printf("  the planner's path as found (%s)\n", o.raw ? "--raw" : "not shortened: the goal was not reached");
     }
@@ -198,7 +137,8 @@ int run(const Options& o) {
                   timed->blended_corners, t["max_blend_deviation_deg"].get<double>(), timed->stopped_corners);
     }
     std::printf("  iterations %lld, local minima %d, planning time %.3f ms\n",
-                static_cast<long long>(result.iterations), result.local_minima, result.planning_time_s * 1e3);
+                static_cast<long long>(result.planner.iterations), result.planner.local_minima,
+                result.planner.planning_time_s * 1e3);
     std::string written;
     for (const auto& [file, text] : export_files) written += ", " + file;
     std::printf("  wrote %s, %s%s%s\n", report_path.c_str(), csv_path.c_str(), written.c_str(), view_note.c_str());

@@ -8,4 +8,4 @@ project(apfstar_consumer LANGUAGES CXX)
 find_package(apfstar CONFIG REQUIRED)
 
 add_executable(plan_experiment_2 plan_experiment_2.cpp)
-target_link_libraries(plan_experiment_2 PRIVATE apfstar::io apfstar::registry)
+target_link_libraries(plan_experiment_2 PRIVATE apfstar::io apfstar::pipeline)

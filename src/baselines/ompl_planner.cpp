@@ -24,6 +24,7 @@
 #include <memory>
 #include <sstream>
 
+#include "apfstar/planning/path_verdict.hpp"
 #include "apfstar/collision/motion_check.hpp"
 
 namespace apfstar {
@@ -119,13 +120,13 @@ ob::PlannerPtr make_planner(const std::string& name, const ob::SpaceInformationP
                             const PlannerSettings& s) {
   if (name == "rrt-connect") {
     auto p = std::make_shared<og::RRTConnect>(si);
-    if (s.ompl_range_rad > 0) p->setRange(s.ompl_range_rad);
+    if (s.ompl.range_rad > 0) p->setRange(s.ompl.range_rad);
     return p;
   }
   if (name == "prm") return std::make_shared<og::PRM>(si);
   if (name == "rrt-star") {
     auto p = std::make_shared<og::RRTstar>(si);
-    if (s.ompl_range_rad > 0) p->setRange(s.ompl_range_rad);
+    if (s.ompl.range_rad > 0) p->setRange(s.ompl.range_rad);
     return p;
   }
   if (name == "bit-star") return std::make_shared<og::BITstar>(si);
@@ -255,7 +256,7 @@ PlanResult plan_ompl(const Problem& problem) {
     pdef->setStartAndGoalStates(start, goal);
   }
   auto objective = std::make_shared<ob::PathLengthOptimizationObjective>(si);
-  if (settings.ompl_first_solution != 0) {
+  if (settings.ompl.first_solution) {
     objective->setCostThreshold(ob::Cost(std::numeric_limits<double>::infinity()));
   }
   pdef->setOptimizationObjective(objective);
@@ -264,14 +265,14 @@ PlanResult plan_ompl(const Problem& problem) {
   planner->setProblemDefinition(pdef);
   planner->setup();
 
-  const double budget_s = std::max(0.0, settings.time_limit_s - elapsed_s());
+  const double budget_s = std::max(0.0, settings.budget.time_limit_s - elapsed_s());
   const ob::PlannerStatus status = planner->solve(ob::timedPlannerTerminationCondition(budget_s));
   const bool exact = status == ob::PlannerStatus::EXACT_SOLUTION;
   const bool approximate = status == ob::PlannerStatus::APPROXIMATE_SOLUTION;
 
   if (!exact) {
     r.iterations = ctx.motion_checks.load();
-    std::string text = settings.name + " found no path within the " + num(settings.time_limit_s) +
+    std::string text = settings.name + " found no path within the " + num(settings.budget.time_limit_s) +
                        " s budget (OMPL: " + status.asString() + ")";
     if (approximate && pdef->getSolutionPath()) {
       auto* found = pdef->getSolutionPath()->as<og::PathGeometric>();
@@ -293,19 +294,19 @@ PlanResult plan_ompl(const Problem& problem) {
   const std::size_t raw_states = raw.size();
   std::vector<Joints> path;
   bool simplified = false;
-  if (settings.ompl_simplify != 0) {
+  if (settings.ompl.simplify) {
     og::PathGeometric copy(*found);
     og::PathSimplifier simplifier(si);
-    const double left_s = std::max(0.0, settings.time_limit_s - elapsed_s());
+    const double left_s = std::max(0.0, settings.budget.time_limit_s - elapsed_s());
     simplifier.simplify(copy, ob::timedPlannerTerminationCondition(left_s), true);
     path = to_path(copy);
-    simplified = pin_endpoints(path, problem, ctx) && check_path(model, path, ctx.motion).collision_free;
+    simplified = pin_endpoints(path, problem, ctx) && !certification_failure(problem, path);
   }
   std::string note;
   if (!simplified) {
-    if (settings.ompl_simplify != 0) note = " (its simplified path failed certification: kept as found)";
+    if (settings.ompl.simplify) note = " (its simplified path failed certification: kept as found)";
     path = std::move(raw);
-    if (!pin_endpoints(path, problem, ctx) || !check_path(model, path, ctx.motion).collision_free) {
+    if (!pin_endpoints(path, problem, ctx) || certification_failure(problem, path)) {
       r.iterations = ctx.motion_checks.load();
       return done(PlanStatus::kNoPath, settings.name +
                                            "'s path failed re-certification (a collision or a wrong "

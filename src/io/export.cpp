@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <stdexcept>
 
 #include "apfstar/core/error.hpp"
 #include "apfstar/io/report_file.hpp"
@@ -213,6 +214,21 @@ JointTrajectoryFile read_joint_trajectory_json(const std::string& text, const st
 }
 
 // ---- All three.
+
+ExportSource export_source(const Problem& problem, const PipelineResult& result, const std::string& scenario_file,
+                           const std::string& report_file) {
+  if (!result.trajectory) throw std::logic_error("export_source: the run has no trajectory");
+  ExportSource source;
+  source.model = problem.model.get();
+  source.path = result.path;
+  source.trajectory = result.trajectory->trajectory;
+  source.timing = result.timing;
+  source.clearance_m = result.timing.motion.margin_m;
+  source.planner = result.planner.planner;
+  source.scenario = scenario_file;
+  source.report = report_file;
+  return source;
+}
 
 std::string export_text(ExportFormat format, const ExportSource& source) {
   const std::vector<TrajectoryState> samples =

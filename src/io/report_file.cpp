@@ -82,38 +82,55 @@ nlohmann::json report_json(const Problem& problem, const PlanResult& result,
   return r;
 }
 
-nlohmann::json report_json(const Problem& problem, const PlanResult& result, const PathMetrics& raw_metrics,
-                           const std::string& scenario_file, const FinalPath& final_path) {
-  nlohmann::json r = report_json(problem, result, raw_metrics, scenario_file);
+nlohmann::json report_json(const Problem& problem, const PipelineResult& result, const std::string& scenario_file) {
+  nlohmann::json r = report_json(problem, result.planner, result.raw, scenario_file);
   nlohmann::json raw;
-  put_path(raw, raw_metrics, result.path);
-  raw["collision_free"] = raw_metrics.collision_free;
+  put_path(raw, result.raw, result.planner.path);
+  raw["collision_free"] = result.raw.collision_free;
   r["raw"] = std::move(raw);
-  r["success"] = r["success"].get<bool>() && final_path.metrics.collision_free;
-  put_path(r, final_path.metrics, final_path.path);
-  r["shortening"] = final_path.shortening;
+  r["success"] = result.success();
+  put_path(r, result.metrics, result.path);
+  const ShorteningOutcome& sh = result.shortening;
+  if (sh.applied) {
+    r["shortening"] = {{"applied", true},
+                       {"time_s", result.times.shortening_s},
+                       {"shortcut_attempts", sh.shortcut_attempts},
+                       {"seed", sh.seed},
+                       {"random_shortcuts", sh.random_shortcuts},
+                       {"greedy_shortcuts", sh.greedy_shortcuts},
+                       {"smoothing_deviation_deg", sh.smoothing_deviation_deg},
+                       {"smoothed_corners", sh.smoothed_corners},
+                       {"kept_corners", sh.kept_corners},
+                       {"clearance_kept_m", sh.clearance_kept_m}};
+  } else {
+    r["shortening"] = {{"applied", false}, {"reason", sh.reason}};
+  }
+  r["stage_times_s"] = {{"planning", result.times.planning_s},
+                        {"measuring", result.times.measuring_s},
+                        {"shortening", result.times.shortening_s},
+                        {"trajectory", result.times.trajectory_s}};
+  if (result.trajectory) {
+    const TimedPath& timed = *result.trajectory;
+    const TimingSettings& settings = result.timing;
+    const Trajectory& tr = timed.trajectory;
+    r["trajectory_duration_s"] = tr.duration_s();
+    nlohmann::json t;
+    t["duration_s"] = tr.duration_s();
+    t["speed_scale"] = settings.speed_scale;
+    t["sample_rate_hz"] = settings.sample_rate_hz;
+    t["samples"] = tr.sample(settings.sample_rate_hz).size();
+    t["blend_deviation_deg"] = rad_to_deg(settings.blend_deviation_rad);
+    t["blend_deviation_rad"] = settings.blend_deviation_rad;  // exact, for export
+    t["blend_clearance_m"] = settings.motion.margin_m;
+    t["max_blend_deviation_deg"] = rad_to_deg(timed.max_deviation_rad);
+    t["blended_corners"] = timed.blended_corners;
+    t["stopped_corners"] = timed.stopped_corners;
+    t["max_velocity_rad_s"] = joints_json(result.limits.velocity_rad_s);
+    t["max_acceleration_rad_s2"] = joints_json(result.limits.acceleration_rad_s2);
+    t["time_s"] = result.times.trajectory_s;
+    r["trajectory"] = std::move(t);
+  }
   return r;
-}
-
-void add_trajectory(nlohmann::json& report, const TimedPath& timed, const TimingSettings& settings,
-                    const JointLimits& limits, double time_s) {
-  const Trajectory& tr = timed.trajectory;
-  report["trajectory_duration_s"] = tr.duration_s();
-  nlohmann::json t;
-  t["duration_s"] = tr.duration_s();
-  t["speed_scale"] = settings.speed_scale;
-  t["sample_rate_hz"] = settings.sample_rate_hz;
-  t["samples"] = tr.sample(settings.sample_rate_hz).size();
-  t["blend_deviation_deg"] = rad_to_deg(settings.blend_deviation_rad);
-  t["blend_deviation_rad"] = settings.blend_deviation_rad;  // exact, for export
-  t["blend_clearance_m"] = settings.motion.margin_m;
-  t["max_blend_deviation_deg"] = rad_to_deg(timed.max_deviation_rad);
-  t["blended_corners"] = timed.blended_corners;
-  t["stopped_corners"] = timed.stopped_corners;
-  t["max_velocity_rad_s"] = joints_json(limits.velocity_rad_s);
-  t["max_acceleration_rad_s2"] = joints_json(limits.acceleration_rad_s2);
-  t["time_s"] = time_s;
-  report["trajectory"] = std::move(t);
 }
 
 TimingSettings timing_settings_from_report(const nlohmann::json& report, const std::string& file) {

@@ -100,6 +100,13 @@ ToolCapsule tool(const Field& f) {
 }
 
 void apply_setting(PlannerSettings& s, const SettingKey& k, const Field& f) {
+  const auto in_range = [&](double v) {
+    if (v < k.min_value || v > k.max_value) {
+      std::ostringstream m;
+      m << "must be between " << k.min_value << " and " << k.max_value << ", got " << v;
+      f.fail(m.str());
+    }
+  };
   switch (k.kind) {
     case SettingKey::Kind::kText: {
       const std::string v = f.text();
@@ -111,29 +118,34 @@ void apply_setting(PlannerSettings& s, const SettingKey& k, const Field& f) {
           f.fail("unknown planner '" + v + "' (known: " + list + ")");
         }
       }
-      s.*(k.text) = v;
+      k.text(s) = v;
       return;
     }
     case SettingKey::Kind::kReal: {
       const double v = f.number();
-      if (v < k.min_value || v > k.max_value) {
-        std::ostringstream m;
-        m << "must be between " << k.min_value << " and " << k.max_value << ", got " << v;
-        f.fail(m.str());
-      }
-      s.*(k.real) = v;
+      in_range(v);
+      k.real(s) = v;
       return;
     }
-    case SettingKey::Kind::kInteger: {
+    case SettingKey::Kind::kBool: {
+      // A switch: 0 or 1, as the files have always written it, or YAML's true or false.
+      if (f.node().IsScalar() && (f.node().Scalar() == "true" || f.node().Scalar() == "false")) {
+        k.boolean(s) = f.node().Scalar() == "true";
+        return;
+      }
+      const double v = f.number();
+      if (v != std::floor(v)) f.fail("expected 0, 1, true or false");
+      in_range(v);
+      k.boolean(s) = v != 0.0;
+      return;
+    }
+    case SettingKey::Kind::kInteger:
+    case SettingKey::Kind::kUnsigned: {
       const double v = f.number();
       if (v != std::floor(v)) f.fail("expected a whole number");
-      if (v < k.min_value || v > k.max_value) {
-        std::ostringstream m;
-        m << "must be between " << k.min_value << " and " << k.max_value << ", got " << v;
-        f.fail(m.str());
-      }
-      if (k.integer) s.*(k.integer) = static_cast<std::int64_t>(v);
-      if (k.unsigned_integer) s.*(k.unsigned_integer) = static_cast<std::uint64_t>(v);
+      in_range(v);
+      if (k.integer) k.integer(s) = static_cast<std::int64_t>(v);
+      if (k.unsigned_integer) k.unsigned_integer(s) = static_cast<std::uint64_t>(v);
       return;
     }
   }

@@ -38,14 +38,14 @@ Joints classical_joint_force(const ForwardKinematics& fk, const CartesianPotenti
 }
 
 GoalConnectRule goal_connect_rule(const PlannerSettings& s) {
-  return {s.goal_check_every, deg_to_rad(s.goal_check_radius_deg)};
+  return {s.descent.goal_check_every, deg_to_rad(s.descent.goal_check_radius_deg)};
 }
 
 LocalMinimumRule local_minimum_rule(const PlannerSettings& s) {
   LocalMinimumRule r;
-  r.window = static_cast<int>(std::clamp<std::int64_t>(s.local_minimum_window, 2, LocalMinimumRule::kMaxWindow));
-  r.progress = s.local_minimum_progress;
-  r.decrease = s.local_minimum_decrease;
+  r.window = static_cast<int>(std::clamp<std::int64_t>(s.descent.local_minimum_window, 2, LocalMinimumRule::kMaxWindow));
+  r.progress = s.descent.local_minimum_progress;
+  r.decrease = s.descent.local_minimum_decrease;
   return r;
 }
 
@@ -57,13 +57,13 @@ MotionCheckSettings motion_settings(const PlannerSettings& s) {
 
 PlanResult plan_apf(const Problem& problem) {
   const PlannerSettings& s = problem.settings;
-  PlanBudget budget(s.max_iterations, s.time_limit_s);
+  PlanBudget budget(s.budget.max_iterations, s.budget.time_limit_s);
   if (auto bad = detail::check_endpoints(problem, "apf", false)) return *bad;
   const CollisionModel& model = *problem.model;
   const ForwardKinematics& fk = model.kinematics();
-  const CartesianPotential field(model.obstacles(), problem.goal_position_m, potential_params(s));
+  const CartesianPotential field(model.obstacles(), problem.goal_position_m, s.field);
   const MotionCheckSettings motion = motion_settings(s);
-  const double step = deg_to_rad(s.step_deg);
+  const double step = deg_to_rad(s.descent.step_deg);
   LocalMinimumDetector detector(local_minimum_rule(s), step);
 
   PlanResult r;

@@ -23,7 +23,7 @@ std::vector<VirtualTarget> virtual_target_candidates(const Problem& problem, con
   const CollisionModel& model = *problem.model;
   const Robot& robot = model.robot();
   const PlannerSettings& s = problem.settings;
-  const double d_max = deg_to_rad(s.virtual_target_max_deg);
+  const double d_max = deg_to_rad(s.escape.virtual_target_max_deg);
   const double floor_m = s.clearance_margin_m + MotionCheckSettings{}.contact_tolerance_m;
 
   std::vector<Joints> raw;
@@ -49,7 +49,7 @@ std::vector<VirtualTarget> virtual_target_candidates(const Problem& problem, con
       }
     }
   }
-  for (std::int64_t k = 0; k < s.virtual_target_random; ++k) {
+  for (std::int64_t k = 0; k < s.escape.virtual_target_random; ++k) {
     Joints d;
     for (int j = 0; j < kDof; ++j) d[j] = signed_unit(rng);
     const double n = d.norm();
@@ -103,7 +103,7 @@ int next_virtual_target(const Problem& problem, EscapeMemory& memory, int minimu
   KnownMinimum& km = memory.minima[minimum];
   auto& c = km.candidates;
   const MotionCheckSettings motion = motion_settings(s);
-  const double tabu = deg_to_rad(s.tabu_radius_deg);
+  const double tabu = deg_to_rad(s.escape.tabu_radius_deg);
   const CollisionModel& model = *problem.model;
   using Sight = VirtualTarget::Sight;
   // The segment checks below are no iterations: once the time is spent they are skipped (the
@@ -166,12 +166,12 @@ int next_virtual_target(const Problem& problem, EscapeMemory& memory, int minimu
 
 PlanResult plan_apf_astar(const Problem& problem) {
   const PlannerSettings& s = problem.settings;
-  PlanBudget budget(s.max_iterations, s.time_limit_s);
+  PlanBudget budget(s.budget.max_iterations, s.budget.time_limit_s);
   if (auto bad = detail::check_endpoints(problem, "apf-astar", true)) return *bad;
   const ModifiedApf apf(problem);
   JointAStar astar(*problem.model);
   const AStarSettings escape = astar_settings(s);
-  const double tabu = deg_to_rad(s.tabu_radius_deg);
+  const double tabu = deg_to_rad(s.escape.tabu_radius_deg);
 
   PlanResult r;
   r.planner = "apf-astar";

@@ -9,12 +9,12 @@ namespace apfstar {
 
 ModifiedApf::ModifiedApf(const Problem& problem)
     : problem_(&problem),
-      potential_(*problem.model, problem.goal, problem.goal_position_m, potential_params(problem.settings)),
+      potential_(*problem.model, problem.goal, problem.goal_position_m, problem.settings.field),
       connect_(goal_connect_rule(problem.settings)),
       rule_(local_minimum_rule(problem.settings)),
       motion_(motion_settings(problem.settings)),
-      step_rad_(deg_to_rad(problem.settings.step_deg)),
-      min_step_rad_(std::min(step_rad_, deg_to_rad(problem.settings.astar_step_deg))) {}
+      step_rad_(deg_to_rad(problem.settings.descent.step_deg)),
+      min_step_rad_(std::min(step_rad_, deg_to_rad(problem.settings.astar.step_deg))) {}
 
 bool ModifiedApf::try_goal(std::vector<Joints>& path) const {
   const Joints& q = path.back();
@@ -77,7 +77,7 @@ DescentStop ModifiedApf::descend(std::vector<Joints>& path, PlanBudget& budget) 
 
 PlanResult plan_apf_joint(const Problem& problem) {
   const PlannerSettings& s = problem.settings;
-  PlanBudget budget(s.max_iterations, s.time_limit_s);
+  PlanBudget budget(s.budget.max_iterations, s.budget.time_limit_s);
   if (auto bad = detail::check_endpoints(problem, "apf-joint", true)) return *bad;
   const ModifiedApf apf(problem);
   PlanResult r;

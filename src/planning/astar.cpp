@@ -26,10 +26,10 @@ double chebyshev(const Joints& a, const Joints& b) { return (a - b).cwiseAbs().m
 
 AStarSettings astar_settings(const PlannerSettings& s) {
   AStarSettings a;
-  a.step_rad = deg_to_rad(s.astar_step_deg);
-  a.weight = s.astar_weight;
-  a.full_neighbourhood = s.astar_full_neighbourhood != 0;
-  a.max_expansions = s.astar_max_expansions;
+  a.step_rad = deg_to_rad(s.astar.step_deg);
+  a.weight = s.astar.weight;
+  a.full_neighbourhood = s.astar.full_neighbourhood;
+  a.max_expansions = s.astar.max_expansions;
   a.connect = goal_connect_rule(s);
   a.motion = motion_settings(s);
   return a;
@@ -238,13 +238,13 @@ AStarOutcome JointAStar::search(const Joints& from, const Joints& target, const 
 
 PlanResult plan_astar(const Problem& problem) {
   const PlannerSettings& s = problem.settings;
-  PlanBudget budget(s.max_iterations, s.time_limit_s);
+  PlanBudget budget(s.budget.max_iterations, s.budget.time_limit_s);
   if (auto bad = detail::check_endpoints(problem, "astar", true)) return *bad;
   PlanResult r;
   r.planner = "astar";
   r.path.push_back(problem.start);
   AStarSettings a = astar_settings(s);
-  a.max_expansions = s.max_iterations;  // one search: the whole budget
+  a.max_expansions = s.budget.max_iterations;  // one search: the whole budget
   JointAStar search(*problem.model);
   const AStarOutcome o = search.search(problem.start, problem.goal, a, budget, r.path);
   const double near = detail::target_distance_m(problem, o.nearest);
@@ -256,7 +256,7 @@ PlanResult plan_astar(const Problem& problem) {
       break;
     case AStarOutcome::Status::kExhausted:
       r.status = PlanStatus::kNoPath;
-      r.message = "no path on the " + detail::num(s.astar_step_deg) + " deg lattice: the search exhausted " +
+      r.message = "no path on the " + detail::num(s.astar.step_deg) + " deg lattice: the search exhausted " +
                   std::to_string(o.expansions) + " reachable nodes, the nearest " + detail::num(near) +
                   " m from the target";
       break;

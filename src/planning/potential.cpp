@@ -17,7 +17,7 @@ struct Repulsion {
   double slope;  ///< d value / d d  (negative: the potential grows as d shrinks)
 };
 
-Repulsion repulsion(double d, const PotentialParams& p) {
+Repulsion repulsion(double d, const FieldSettings& p) {
   const double dd = std::max(d, kMinRepulsionDistance_m);
   const double excess = 1.0 / dd - 1.0 / p.influence_m;
   return {0.5 * p.k_repulsive * excess * excess, -p.k_repulsive * excess / (dd * dd)};
@@ -36,21 +36,11 @@ void add_point_gradient(const ForwardKinematics& fk, const FrameSet& frames, int
 
 }  // namespace
 
-PotentialParams potential_params(const PlannerSettings& s) {
-  PotentialParams p;
-  p.k_attractive = s.k_attractive;
-  p.k_joint = s.k_joint;
-  p.k_repulsive = s.k_repulsive;
-  p.influence_m = s.influence_m;
-  p.safe_distance_power = s.safe_distance_power;
-  p.repel_self = s.repel_self != 0;
-  return p;
-}
 
 // ---- Classical field (Eqs. 7-14) ----------------------------------------------------------
 
 CartesianPotential::CartesianPotential(std::vector<Sphere> obstacles, const Vec3& target_m,
-                                       const PotentialParams& params)
+                                       const FieldSettings& params)
     : obstacles_(std::move(obstacles)), target_m_(target_m), params_(params) {}
 
 double CartesianPotential::value(const Vec3& x) const {
@@ -77,7 +67,7 @@ Vec3 CartesianPotential::force(const Vec3& x) const {
 // ---- Modified field (Eqs. 18-21) ----------------------------------------------------------
 
 JointPotential::JointPotential(const CollisionModel& model, const Joints& goal,
-                               const Vec3& goal_position_m, const PotentialParams& params)
+                               const Vec3& goal_position_m, const FieldSettings& params)
     : model_(&model), goal_(goal), goal_position_m_(goal_position_m), params_(params) {}
 
 double JointPotential::value(const Joints& q) const { return evaluate<false>(q, nullptr); }
@@ -88,7 +78,7 @@ double JointPotential::value_and_gradient(const Joints& q, Joints& gradient) con
 
 template <bool kWithGradient>
 double JointPotential::evaluate(const Joints& q, Joints* gradient) const {
-  const PotentialParams& p = params_;
+  const FieldSettings& p = params_;
   LinkGeometry g;
   model_->geometry(q, g);
   const FrameSet& frames = g.frames;

@@ -1,94 +1,103 @@
 #include "apfstar/planning/settings.hpp"
 
-#include <limits>
-
 namespace apfstar {
+namespace {
+
+// The member a key reaches, as a function pointer (a captureless lambda converts to one).
+#define APFSTAR_MEMBER(path) [](PlannerSettings& s) -> decltype(auto) { return (s.path); }
+
+}  // namespace
 
 const std::vector<SettingKey>& planner_setting_keys() {
   using K = SettingKey::Kind;
   constexpr double kBig = 1e12;
+  // The iteration budgets bound what a planner keeps (a waypoint per APF step, a node per A*
+  // expansion): at 10^7 a path holds at most 480 MB of joint values (docs/errors.md, E-LIM-09).
+  constexpr double kMaxIterations = 1e7;
   static const std::vector<SettingKey> keys = [] {
     std::vector<SettingKey> k;
-    auto real = [&](const char* key, double PlannerSettings::*m, double lo, double hi, const char* help) {
+    const auto real = [&](const char* key, double& (*m)(PlannerSettings&), double lo, double hi, const char* help) {
       SettingKey s{key, K::kReal, lo, hi, help};
       s.real = m;
       k.push_back(s);
     };
-    SettingKey name{"name", K::kText, 0, 0, "planner name"};
-    name.text = &PlannerSettings::name;
-    k.push_back(name);
-    real("k_attractive", &PlannerSettings::k_attractive, 0, kBig, "k_a, attractive gain (Eqs. 7, 18)");
-    real("k_joint", &PlannerSettings::k_joint, 0, kBig, "k_j, joint-space attractive gain (Eq. 18)");
-    real("k_repulsive", &PlannerSettings::k_repulsive, 0, kBig, "k_r, repulsive gain (Eqs. 9, 20)");
-    real("influence_m", &PlannerSettings::influence_m, 1e-6, 10, "d_o, range of the repulsion (m)");
-    real("safe_distance_power", &PlannerSettings::safe_distance_power, 0, 8,
-         "n, power of the safe-distance factor (Eq. 20)");
-    real("step_deg", &PlannerSettings::step_deg, 1e-4, 45, "lambda, APF step (deg)");
-    real("astar_step_deg", &PlannerSettings::astar_step_deg, 1e-3, 45, "mu, A* joint step (deg)");
-    // The iteration budgets bound what a planner keeps (a waypoint per APF step, a node per A*
-    // expansion): at 10^7 a path holds at most 480 MB of joint values (docs/errors.md, E-LIM-09).
-    constexpr double kMaxIterations = 1e7;
-    SettingKey it{"max_iterations", K::kInteger, 1, kMaxIterations, "iteration budget (APF steps + A* expansions)"};
-    it.integer = &PlannerSettings::max_iterations;
-    k.push_back(it);
-    real("time_limit_s", &PlannerSettings::time_limit_s, 1e-6, 86400, "wall-time budget (s)");
-    SettingKey seed{"seed", K::kInteger, 0, 9.007199254740992e15, "seed of the planner's random choices"};
-    seed.unsigned_integer = &PlannerSettings::seed;
-    k.push_back(seed);
-    real("clearance_margin_m", &PlannerSettings::clearance_margin_m, 0, 1,
-         "clearance every returned segment keeps (m)");
-    real("goal_tolerance_m", &PlannerSettings::goal_tolerance_m, 1e-12, 1,
-         "distance to the goal position that counts as reached (m)");
-    auto integer = [&](const char* key, std::int64_t PlannerSettings::*m, double lo, double hi,
-                       const char* help) {
+    const auto integer = [&](const char* key, std::int64_t& (*m)(PlannerSettings&), double lo, double hi,
+                             const char* help) {
       SettingKey s{key, K::kInteger, lo, hi, help};
       s.integer = m;
       k.push_back(s);
     };
-    integer("repel_self", &PlannerSettings::repel_self, 0, 1,
+    const auto boolean = [&](const char* key, bool& (*m)(PlannerSettings&), const char* help) {
+      SettingKey s{key, K::kBool, 0, 1, help};
+      s.boolean = m;
+      k.push_back(s);
+    };
+    SettingKey name{"name", K::kText, 0, 0, "planner name"};
+    name.text = APFSTAR_MEMBER(name);
+    k.push_back(name);
+    real("k_attractive", APFSTAR_MEMBER(field.k_attractive), 0, kBig, "k_a, attractive gain (Eqs. 7, 18)");
+    real("k_joint", APFSTAR_MEMBER(field.k_joint), 0, kBig, "k_j, joint-space attractive gain (Eq. 18)");
+    real("k_repulsive", APFSTAR_MEMBER(field.k_repulsive), 0, kBig, "k_r, repulsive gain (Eqs. 9, 20)");
+    real("influence_m", APFSTAR_MEMBER(field.influence_m), 1e-6, 10, "d_o, range of the repulsion (m)");
+    real("safe_distance_power", APFSTAR_MEMBER(field.safe_distance_power), 0, 8,
+         "n, power of the safe-distance factor (Eq. 20)");
+    real("step_deg", APFSTAR_MEMBER(descent.step_deg), 1e-4, 45, "lambda, APF step (deg)");
+    real("astar_step_deg", APFSTAR_MEMBER(astar.step_deg), 1e-3, 45, "mu, A* joint step (deg)");
+    integer("max_iterations", APFSTAR_MEMBER(budget.max_iterations), 1, kMaxIterations,
+            "iteration budget (APF steps + A* expansions)");
+    real("time_limit_s", APFSTAR_MEMBER(budget.time_limit_s), 1e-6, 86400, "wall-time budget (s)");
+    SettingKey seed{"seed", K::kUnsigned, 0, 9.007199254740992e15, "seed of the planner's random choices"};
+    seed.unsigned_integer = APFSTAR_MEMBER(seed);
+    k.push_back(seed);
+    real("clearance_margin_m", APFSTAR_MEMBER(clearance_margin_m), 0, 1, "clearance every returned segment keeps (m)");
+    real("goal_tolerance_m", APFSTAR_MEMBER(goal_tolerance_m), 1e-12, 1,
+         "distance to the goal position that counts as reached (m)");
+    boolean("repel_self", APFSTAR_MEMBER(field.repel_self),
             "1: the modified field also repels the robot's self-collision pairs; 0: obstacles only");
-    integer("local_minimum_window", &PlannerSettings::local_minimum_window, 2, 64,
+    integer("local_minimum_window", APFSTAR_MEMBER(descent.local_minimum_window), 2, 64,
             "W: APF steps over which the local-minimum rule judges progress");
-    real("local_minimum_progress", &PlannerSettings::local_minimum_progress, 0, 1,
+    real("local_minimum_progress", APFSTAR_MEMBER(descent.local_minimum_progress), 0, 1,
          "stuck when the net joint displacement over W steps is below this fraction of W*lambda");
-    real("local_minimum_decrease", &PlannerSettings::local_minimum_decrease, 0, 1,
+    real("local_minimum_decrease", APFSTAR_MEMBER(descent.local_minimum_decrease), 0, 1,
          "stuck when the potential fell by less than this fraction of itself over W steps");
-    integer("goal_check_every", &PlannerSettings::goal_check_every, 0, 1e9,
+    integer("goal_check_every", APFSTAR_MEMBER(descent.goal_check_every), 0, 1e9,
             "try a certified straight segment to the goal every N iterations (0: only when close)");
-    real("goal_check_radius_deg", &PlannerSettings::goal_check_radius_deg, 0, 1000,
+    real("goal_check_radius_deg", APFSTAR_MEMBER(descent.goal_check_radius_deg), 0, 1000,
          "try the straight segment to the goal at every iteration within this joint distance (max norm, deg)");
-    real("astar_weight", &PlannerSettings::astar_weight, 0, 1000,
+    real("astar_weight", APFSTAR_MEMBER(astar.weight), 0, 1000,
          "w of f = g + w h: 1 is plain A* (optimal), w > 1 costs at most w times the optimum, 0 is Dijkstra");
-    integer("astar_full_neighbourhood", &PlannerSettings::astar_full_neighbourhood, 0, 1,
+    boolean("astar_full_neighbourhood", APFSTAR_MEMBER(astar.full_neighbourhood),
             "A* neighbours: 0 = the 12 single-joint moves of +-mu, 1 = all 3^6 - 1 lattice neighbours");
-    integer("astar_max_expansions", &PlannerSettings::astar_max_expansions, 1, kMaxIterations,
+    integer("astar_max_expansions", APFSTAR_MEMBER(astar.max_expansions), 1, kMaxIterations,
             "A* node expansions allowed for one escape toward one virtual target");
-    real("virtual_target_max_deg", &PlannerSettings::virtual_target_max_deg, 0.1, 360,
+    real("virtual_target_max_deg", APFSTAR_MEMBER(escape.virtual_target_max_deg), 0.1, 360,
          "largest joint offset of a virtual target (deg); half and a quarter of it are tried too");
-    integer("virtual_target_random", &PlannerSettings::virtual_target_random, 0, 10000,
+    integer("virtual_target_random", APFSTAR_MEMBER(escape.virtual_target_random), 0, 10000,
             "virtual targets in seeded random joint directions, besides the fixed set (half at D/2, half at D)");
-    real("tabu_radius_deg", &PlannerSettings::tabu_radius_deg, 0, 360,
+    real("tabu_radius_deg", APFSTAR_MEMBER(escape.tabu_radius_deg), 0, 360,
          "a local minimum within this joint distance (deg) of a known one is the same minimum");
-    integer("ompl_simplify", &PlannerSettings::ompl_simplify, 0, 1,
+    boolean("ompl_simplify", APFSTAR_MEMBER(ompl.simplify),
             "OMPL baselines: 1 simplifies the found path (OMPL's PathSimplifier), 0 keeps it as found");
-    real("ompl_range_rad", &PlannerSettings::ompl_range_rad, 0, 100,
+    real("ompl_range_rad", APFSTAR_MEMBER(ompl.range_rad), 0, 100,
          "OMPL baselines: extension distance of rrt-connect and rrt-star (rad); 0: OMPL's default");
-    integer("ompl_first_solution", &PlannerSettings::ompl_first_solution, 0, 1,
+    boolean("ompl_first_solution", APFSTAR_MEMBER(ompl.first_solution),
             "OMPL baselines: 1 stops prm, rrt-star and bit-star at their first path; 0 refines until time_limit_s");
-    integer("shortcut_attempts", &PlannerSettings::shortcut_attempts, 0, 1e7,
+    integer("shortcut_attempts", APFSTAR_MEMBER(shortening.shortcut_attempts), 0, 1e7,
             "random shortcuts tried on the found path before the greedy pass (docs/trajectories.md)");
-    real("shortcut_clearance_m", &PlannerSettings::shortcut_clearance_m, 0, 1,
+    real("shortcut_clearance_m", APFSTAR_MEMBER(shortening.shortcut_clearance_m), 0, 1,
          "new segments and blends keep min(this, the planner path's clearance) from obstacles (m)");
-    real("smoothing_deviation_deg", &PlannerSettings::smoothing_deviation_deg, 0, 90,
+    real("smoothing_deviation_deg", APFSTAR_MEMBER(shortening.smoothing_deviation_deg), 0, 90,
          "smoothing: how far the path may pass from each corner (deg, joint space); 0: no smoothing");
-    real("blend_deviation_deg", &PlannerSettings::blend_deviation_deg, 0, 90,
+    real("blend_deviation_deg", APFSTAR_MEMBER(trajectory.blend_deviation_deg), 0, 90,
          "trajectory: how far the motion may leave the path at a corner (deg); 0: stop at every corner");
-    real("speed_scale", &PlannerSettings::speed_scale, 1e-3, 1,
+    real("speed_scale", APFSTAR_MEMBER(trajectory.speed_scale), 1e-3, 1,
          "trajectory speed scale: velocity limits times it, acceleration limits times its square");
-    real("sample_rate_hz", &PlannerSettings::sample_rate_hz, 1, 100000, "trajectory samples per second");
+    real("sample_rate_hz", APFSTAR_MEMBER(trajectory.sample_rate_hz), 1, 100000, "trajectory samples per second");
     return k;
   }();
   return keys;
 }
+
+#undef APFSTAR_MEMBER
 
 }  // namespace apfstar

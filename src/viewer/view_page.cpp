@@ -267,7 +267,7 @@ std::string render_view_html(const Scenario& scenario, const std::vector<ViewPat
   data["scenario"] = scenario.file;
   data["robot"] = robot_json(scenario.robot, scenario.tool, scenario.obstacles);
   data["obstacles"] = obstacles_json(scenario.obstacles);
-  data["influence_m"] = scenario.planner.influence_m;
+  data["influence_m"] = scenario.planner.field.influence_m;
 
   // Start and goal: from the first path where it says, else the scenario resolved as plan does.
   std::optional<Joints> start, goal;
@@ -344,7 +344,7 @@ std::string render_workspace_html(const Robot& robot, std::span<const Vec3> poin
   data["scenario"] = "";
   data["robot"] = robot_json(robot, std::nullopt, {});
   data["obstacles"] = json::array();
-  data["influence_m"] = PlannerSettings{}.influence_m;
+  data["influence_m"] = PlannerSettings{}.field.influence_m;
   data["start"] = json();
   data["goal"] = json();
   data["goal_position"] = json();

@@ -26,14 +26,11 @@ Problem blocked_swing(const std::string& planner) {
   const Joints goal = deg(-60, 30, 0, 0, 30, 0);
   const CollisionModel bare(robot, {});
   const Vec3 middle = bare.kinematics().flange_position(deg(0, 30, 0, 0, 30, 0));
-  Problem p;
-  p.model = std::make_shared<CollisionModel>(robot, std::vector<Sphere>{Sphere{middle, 0.08}});
-  p.start = start;
-  p.goal = goal;
-  p.goal_position_m = p.model->kinematics().flange_position(goal);
+  Problem p = make_problem(std::make_shared<CollisionModel>(robot, std::vector<Sphere>{Sphere{middle, 0.08}}), start,
+                           goal);
   p.settings.name = planner;
-  p.settings.time_limit_s = 5.0;
-  p.settings.ompl_first_solution = 1;
+  p.settings.budget.time_limit_s = 5.0;
+  p.settings.ompl.first_solution = true;
   p.settings.seed = 3;
   return p;
 }
@@ -50,7 +47,7 @@ class EveryOmplPlanner : public ::testing::TestWithParam<std::string> {};
 TEST_P(EveryOmplPlanner, ReturnsACertifiedPathFromStartExactlyToGoal) {
   for (const std::int64_t simplify : {0, 1}) {
     Problem p = blocked_swing(GetParam());
-    p.settings.ompl_simplify = simplify;
+    p.settings.ompl.simplify = simplify;
     const PlanResult r = plan_ompl(p);
     ASSERT_EQ(r.status, PlanStatus::kReached) << GetParam() << ": " << r.message;
     EXPECT_EQ(r.planner, GetParam());
@@ -63,7 +60,7 @@ TEST_P(EveryOmplPlanner, ReturnsACertifiedPathFromStartExactlyToGoal) {
     EXPECT_LT(m.target_error_m, 1e-12);
     EXPECT_GT(r.iterations, 0);
     EXPECT_GT(r.planning_time_s, 0.0);
-    EXPECT_LT(r.planning_time_s, p.settings.time_limit_s + 1.0);
+    EXPECT_LT(r.planning_time_s, p.settings.budget.time_limit_s + 1.0);
   }
 }
 
@@ -123,7 +120,7 @@ TEST(OmplPlanner, GoalInCollisionOrOutsideTheLimitsIsNoPath) {
 
 TEST(OmplPlanner, ASpentBudgetIsTimeBudgetWithACertifiedPartialPath) {
   Problem p = blocked_swing("rrt-connect");
-  p.settings.time_limit_s = 1e-6;
+  p.settings.budget.time_limit_s = 1e-6;
   const PlanResult r = plan_ompl(p);
   EXPECT_EQ(r.status, PlanStatus::kTimeBudget) << r.message;
   ASSERT_FALSE(r.path.empty());

@@ -7,7 +7,9 @@
 #include <filesystem>
 #include <fstream>
 
+#include "apfstar/bench/bench_writers.hpp"
 #include "apfstar/core/error.hpp"
+#include "apfstar/planning/path_verdict.hpp"
 #include "test_support.hpp"
 
 namespace apfstar {
@@ -102,7 +104,7 @@ TEST(BenchCertification, ACollidingSuccessCountsAsAFailure) {
   const std::vector<BenchScene> scenes = tiny_scenes();
   BenchOptions o = quick({"apf-astar"});
   // A "planner" that claims the straight motion: the trap scene's collides.
-  o.plan = [](const Problem& p) {
+  o.pipeline.planner = [](const Problem& p) {
     PlanResult r;
     r.planner = p.settings.name;
     r.status = PlanStatus::kReached;
@@ -116,7 +118,7 @@ TEST(BenchCertification, ACollidingSuccessCountsAsAFailure) {
   };
   const BenchReport report = run_bench(scenes, o);
   ASSERT_EQ(loud.size(), 1u);
-  EXPECT_NE(loud[0].find("trap-000: segment 0 is not certified collision-free"), std::string::npos) << loud[0];
+  EXPECT_NE(loud[0].find("trap-000: the planner's path: segment 0 (waypoints 0 to 1) is not collision-free"), std::string::npos) << loud[0];
   EXPECT_EQ(report.certification_failures, 1);
   ASSERT_EQ(report.rows.size(), 3u);
   EXPECT_EQ(report.rows[0].successes, 1) << "open: the straight motion is free";
@@ -127,22 +129,22 @@ TEST(BenchCertification, ACollidingSuccessCountsAsAFailure) {
 
 TEST(BenchCertification, NamesWhatIsWrongWithAPath) {
   const BenchScene scene = tiny_scenes()[0];
-  const Problem& p = scene.problem;
-  PlanResult r;
-  r.status = PlanStatus::kReached;
-  EXPECT_EQ(certification_problem(p, r), "the path is empty");
-  r.path = {p.goal, p.goal};
-  EXPECT_EQ(certification_problem(p, r), "the path does not begin at the start configuration");
-  r.path = {p.start};
-  const auto short_of_goal = certification_problem(p, r);
-  ASSERT_TRUE(short_of_goal.has_value());
-  EXPECT_NE(short_of_goal->find("m from the goal position"), std::string::npos);
+  Problem p = scene.problem;
+  const auto says = [&](const std::vector<Joints>& path, const std::string& text) {
+    const std::optional<std::string> why = certification_failure(p, path);
+    ASSERT_TRUE(why.has_value()) << text;
+    EXPECT_NE(why->find(text), std::string::npos) << *why;
+  };
+  EXPECT_EQ(certification_failure(p, {}), "the path is empty");
+  says({p.goal, p.goal}, "waypoint 0 is not the scenario's start (a joint differs by ");
+  says({p.start}, " m from the goal, beyond the goal tolerance of 1e-06 m");
   Joints outside = p.start;
   outside[2] = deg_to_rad(75);
-  r.path = {p.start, outside, p.goal};
-  EXPECT_EQ(certification_problem(p, r), "waypoint 1 has joint 3 outside its limits");
-  r.path = {p.start, p.goal};
-  EXPECT_EQ(certification_problem(p, r), std::nullopt) << "an open scene's straight motion is free";
+  says({p.start, outside, p.goal}, "waypoint 1: joint 3 = 75 deg is outside its limits [");
+  EXPECT_EQ(certification_failure(p, {p.start, p.goal}), std::nullopt) << "an open scene's straight motion is free";
+  // The scene's clearance margin is part of the certification: no segment keeps half a metre.
+  p.settings.clearance_margin_m = 0.5;
+  says({p.start, p.goal}, "segment 0 (waypoints 0 to 1) is not collision-free");
 }
 
 TEST(BenchOptionsCheck, BadInputIsAnInputError) {

@@ -79,6 +79,41 @@ TEST(CliPlan, ExperimentTwoReportsTheShortenedPathAndTheRawOne) {
             std::min(0.01, raw["min_clearance_m"].get<double>()) - 1e-12);
 }
 
+// Issue #15: `bench` runs the same pipeline as `plan`, so for the same scene and settings both
+// report the same final path (bit for bit: both print 17 digits), shortened or --raw.
+TEST(CliBench, MeasuresThePathPlanReturns) {
+  const std::string scenes = test::temp_dir("bench_same_scenes");
+  std::filesystem::copy_file(kExp2, scenes + "/a-experiment-2.yaml");
+  std::filesystem::copy_file(std::string(APFSTAR_EXAMPLES_DIR) + "/case_001.json", scenes + "/b-case-001.json");
+  for (const std::string raw : {"", " --raw"}) {
+    const std::string bench_dir = test::temp_dir("bench_same_out");
+    const auto b = run_apfstar("bench " + scenes + " --planners apf-astar,astar --quiet --out " + bench_dir + raw);
+    ASSERT_EQ(b.status, 0) << b.out << b.err;
+    const auto bench = nlohmann::json::parse(test::slurp(bench_dir + "/bench.json"));
+    ASSERT_EQ(bench["runs"].size(), 4u);
+    for (const auto& run : bench["runs"]) {
+      const std::string scene = run["scene"].get<std::string>(), planner = run["planner"].get<std::string>();
+      SCOPED_TRACE(scene + " " + planner + raw);
+      ASSERT_TRUE(run["success"].get<bool>()) << run["message"];
+      const std::string plan_dir = test::temp_dir("bench_same_plan");
+      const auto r = run_apfstar("plan " + scenes + "/" + scene + " --planner " + planner + " --no-view --out " +
+                                 plan_dir + raw);
+      ASSERT_EQ(r.status, 0) << r.out << r.err;
+      const auto report = nlohmann::json::parse(test::slurp(plan_dir + "/report.json"));
+      EXPECT_EQ(run["path_length_m"].get<double>(), report["path_length_m"].get<double>());
+      EXPECT_EQ(run["joint_path_length_rad"].get<double>(), report["joint_path_length_rad"].get<double>());
+      EXPECT_EQ(run["raw_path_length_m"].get<double>(), report["raw_path_length_m"].get<double>());
+      EXPECT_EQ(run["waypoints"].get<std::size_t>(), report["path"].size());
+      EXPECT_EQ(run["trajectory_duration_s"].get<double>(), report["trajectory_duration_s"].get<double>());
+      if (raw.empty()) {
+        EXPECT_LT(run["path_length_m"].get<double>(), run["raw_path_length_m"].get<double>()) << "shortened";
+      } else {
+        EXPECT_EQ(run["path_length_m"].get<double>(), run["raw_path_length_m"].get<double>()) << "as found";
+      }
+    }
+  }
+}
+
 TEST(CliPlan, RawReportsThePlannersPathAsFound) {
   const std::string dir = test::temp_dir("plan_exp2_raw"), other = test::temp_dir("plan_exp2_notraw");
   const auto r = run_apfstar("plan " + kExp2 + " --no-view --raw --out " + dir);

@@ -11,7 +11,7 @@
 #include "apfstar/io/scenario_problem.hpp"
 #include "apfstar/planning/planner.hpp"
 #include "apfstar/registry/planners.hpp"
-#include "apfstar/trajectory/shortcut.hpp"
+#include "apfstar/trajectory/shortening.hpp"
 #include "test_support.hpp"
 #include "trajectory/trajectory_fixtures.hpp"
 

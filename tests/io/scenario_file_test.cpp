@@ -43,9 +43,9 @@ TEST(ScenarioFile, ReadsTheInterfaceExample) {
   EXPECT_LT((s.obstacles[1].center_m - Vec3(0.4, -0.2, 0.25)).norm(), 1e-15);
   EXPECT_NEAR(s.obstacles[1].radius_m, 0.5 * std::sqrt(0.04 + 0.04 + 0.01), 1e-15);
   EXPECT_EQ(s.goal.kind, ConfigSpec::Kind::kPosition);
-  EXPECT_EQ(s.planner.max_iterations, 500);
+  EXPECT_EQ(s.planner.budget.max_iterations, 500);
   EXPECT_EQ(s.planner.name, "apf-astar");
-  EXPECT_EQ(s.planner.k_repulsive, 25.0);  // the paper's default where not given
+  EXPECT_EQ(s.planner.field.k_repulsive, 25.0);  // the paper's default where not given
 }
 
 TEST(ScenarioFile, PointSetIsBoundedByItsMinimalSphere) {
@@ -102,7 +102,7 @@ TEST(ScenarioFile, ResolvingRejectsObstaclesThroughTheBaseAndConfigurationsInCol
 TEST(ScenarioFile, CommandLineSettingsUseTheSameChecks) {
   PlannerSettings s;
   apply_planner_setting(s, "k_repulsive", "30", "--set k_repulsive");
-  EXPECT_EQ(s.k_repulsive, 30.0);
+  EXPECT_EQ(s.field.k_repulsive, 30.0);
   EXPECT_THROW(apply_planner_setting(s, "k_repulsive", "abc", "--set k_repulsive"), InputError);
   EXPECT_THROW(apply_planner_setting(s, "nope", "1", "--set nope"), InputError);
   EXPECT_THROW(apply_planner_setting(s, "max_iterations", "0", "--max-iterations"), InputError);

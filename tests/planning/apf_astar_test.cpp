@@ -47,8 +47,8 @@ TEST(VirtualTargets, CandidatesAreWithinTheLimitsFreeDistinctAndSeeded) {
   std::mt19937_64 scenes(4);
   for (int k = 0; k < test::scaled(20); ++k) {
     Problem p = test::random_scene(scenes);
-    p.settings.virtual_target_random = 16;  // seeded random directions too
-    const JointPotential u(*p.model, p.goal, p.goal_position_m, potential_params(p.settings));
+    p.settings.escape.virtual_target_random = 16;  // seeded random directions too
+    const JointPotential u(*p.model, p.goal, p.goal_position_m, p.settings.field);
     std::mt19937_64 a(p.settings.seed), b(p.settings.seed);
     const auto ca = virtual_target_candidates(p, u, p.start, a);
     const auto cb = virtual_target_candidates(p, u, p.start, b);
@@ -59,7 +59,7 @@ TEST(VirtualTargets, CandidatesAreWithinTheLimitsFreeDistinctAndSeeded) {
       EXPECT_TRUE(p.model->robot().within_limits(ca[i].q));
       EXPECT_GT(ca[i].clearance_m, 0.0);
       EXPECT_NEAR(ca[i].clearance_m, p.model->clearance_m(ca[i].q), 1e-15);
-      EXPECT_GE((ca[i].q - p.start).norm(), 0.125 * deg_to_rad(p.settings.virtual_target_max_deg) - 1e-12);
+      EXPECT_GE((ca[i].q - p.start).norm(), 0.125 * deg_to_rad(p.settings.escape.virtual_target_max_deg) - 1e-12);
       EXPECT_NEAR(ca[i].detour_rad, (ca[i].q - p.start).norm() + (p.goal - ca[i].q).norm(), 1e-12);
       for (std::size_t j = 0; j < i; ++j) EXPECT_NE(ca[i].q, ca[j].q);
     }
@@ -75,7 +75,7 @@ struct FreeSpaceMinimum {
     start << 0.5, 0.2, 0.1, 0.3, 0.4, 0.0;
     goal << -0.5, 0.4, -0.1, 0.0, 0.2, 1.0;
     p = test::make_problem(start, goal, {});
-    const JointPotential u(*p.model, p.goal, p.goal_position_m, potential_params(p.settings));
+    const JointPotential u(*p.model, p.goal, p.goal_position_m, p.settings.field);
     std::mt19937_64 rng(1);
     memory.minima.push_back({start, u.value(start), virtual_target_candidates(p, u, start, rng)});
   }
@@ -117,7 +117,7 @@ TEST(VirtualTargets, SkipsCandidatesNearKnownMinimaAndFailedTargets) {
   const int picked = next_virtual_target(p, memory, 0);
   EXPECT_NE(picked, first);
   EXPECT_NE(picked, second);
-  const double tabu = deg_to_rad(p.settings.tabu_radius_deg);
+  const double tabu = deg_to_rad(p.settings.escape.tabu_radius_deg);
   EXPECT_GT((memory.minima[0].candidates[picked].q - memory.minima[0].candidates[first].q).norm(), tabu);
 }
 
@@ -127,8 +127,8 @@ TEST(ApfAstar, PlansThePapersExperimentTwoToTheGoalExactly) {
   const Scenario sc = load_scenario(example("paper_exp2_z0.4.json"));
   Problem p = resolve_problem(sc);
   ASSERT_FALSE(check_segment(*p.model, p.start, p.goal).collision_free);  // the trap of the paper
-  for (const std::int64_t budget : {std::int64_t{500}, p.settings.max_iterations}) {
-    p.settings.max_iterations = budget;
+  for (const std::int64_t budget : {std::int64_t{500}, p.settings.budget.max_iterations}) {
+    p.settings.budget.max_iterations = budget;
     const PlanResult r = plan(p);
     expect_reached_exactly(p, r);
     const PathMetrics m = measure_path(*p.model, r.path, p.goal_position_m);
@@ -143,7 +143,7 @@ TEST(ApfAstar, TheClassicalAndModifiedFieldsOnExperimentTwo) {
   // What the baselines do there (not tuned): recorded so that a change shows.
   const Scenario sc = load_scenario(example("paper_exp2_z0.4.json"));
   Problem p = resolve_problem(sc);
-  p.settings.max_iterations = 500;
+  p.settings.budget.max_iterations = 500;
   for (const char* name : {"apf", "apf-joint", "astar"}) {
     p.settings.name = name;
     const PlanResult r = plan(p);

@@ -139,7 +139,7 @@ TEST(ClassicalApf, StopsBlockedNamingTheLinkWhenALinkWouldHitAnObstacleTheFlange
 
 TEST(ClassicalApf, StopsAtTheIterationCap) {
   PlannerSettings s = named("apf");
-  s.max_iterations = 5;
+  s.budget.max_iterations = 5;
   const Problem p = test::make_problem(deg(30, 10, 10, 0, 30, 0), deg(-40, 30, -10, 20, 40, 10), {}, s);
   const PlanResult r = plan(p);
   EXPECT_EQ(r.status, PlanStatus::kIterationBudget);

@@ -11,6 +11,7 @@
 #include <random>
 #include <string>
 
+#include "apfstar/planning/path_verdict.hpp"
 #include "apfstar/planning/planner.hpp"
 #include "apfstar/registry/planners.hpp"
 #include "planning/planning_fixtures.hpp"
@@ -30,8 +31,8 @@ std::int64_t harness_iterations(const std::string& name) { return name == "astar
 PlannerSettings harness_settings(const std::string& name) {
   PlannerSettings s;
   s.name = name;
-  s.max_iterations = harness_iterations(name);
-  s.time_limit_s = 5.0;
+  s.budget.max_iterations = harness_iterations(name);
+  s.budget.time_limit_s = 5.0;
   return s;
 }
 
@@ -50,13 +51,14 @@ void expect_valid(const Problem& p, const PlanResult& r, const std::string& wher
   EXPECT_EQ(r.path.front(), p.start);
   EXPECT_FALSE(r.message.empty());
   EXPECT_EQ(r.planner, p.settings.name);
-  EXPECT_LE(r.iterations, p.settings.max_iterations);
+  EXPECT_LE(r.iterations, p.settings.budget.max_iterations);
   EXPECT_GE(r.planning_time_s, 0.0);
   const Robot& robot = p.model->robot();
   for (const Joints& q : r.path) EXPECT_TRUE(robot.within_limits(q, 1e-12));
   const PathCheck c = check_path(*p.model, r.path);
   EXPECT_TRUE(c.collision_free) << "segment " << c.first_colliding_segment;
   if (r.success()) {
+    EXPECT_EQ(certification_failure(p, r.path), std::nullopt);
     EXPECT_EQ(test::dense_recheck(*p.model, r.path), -1);
     if (p.settings.name == "apf") {
       EXPECT_LE(test::target_error(p, r), p.settings.goal_tolerance_m);
@@ -167,7 +169,7 @@ TEST(PlannerHarness, AWorldWithNoWayOutEndsWithoutSuccessWithinTheBudget) {
   } while (!(model.clearance_m(outside) > 0.01) || std::abs(outside[0] - q[0]) < deg_to_rad(60));
   for (const std::string& name : kPlanners) {
     PlannerSettings s = cage_settings(name);
-    s.max_iterations = 2000;
+    s.budget.max_iterations = 2000;
     Problem p = cage;
     p.settings = s;
     p.goal = outside;
@@ -175,7 +177,7 @@ TEST(PlannerHarness, AWorldWithNoWayOutEndsWithoutSuccessWithinTheBudget) {
     const PlanResult r = plan(p);
     expect_valid(p, r, name + " caged");
     EXPECT_FALSE(r.success()) << name << ": " << r.message;
-    EXPECT_LE(r.iterations, s.max_iterations);
+    EXPECT_LE(r.iterations, s.budget.max_iterations);
     // The same cage with the goal inside it, a few degrees of joint 6 away: reached.
     Problem inside = p;
     inside.goal = q;
@@ -226,9 +228,9 @@ TEST(PlannerHarness, EveryPlannerHonoursItsTimeBudgetInAWorldWithNoWayOut) {
   for (const std::string& name : kAllPlanners) {
     Problem p = cage;
     p.settings = cage_settings(name);
-    p.settings.max_iterations = 1'000'000'000;
-    p.settings.astar_max_expansions = 1'000'000'000;
-    p.settings.time_limit_s = budget_s;
+    p.settings.budget.max_iterations = 1'000'000'000;
+    p.settings.astar.max_expansions = 1'000'000'000;
+    p.settings.budget.time_limit_s = budget_s;
     p.goal = outside;
     p.goal_position_m = cage.model->kinematics().flange_position(outside);
     const auto t0 = std::chrono::steady_clock::now();

@@ -24,13 +24,7 @@ inline double uniform(std::mt19937_64& rng, double lo, double hi) {
 /// A problem over the IRB120 with joint-space start and goal.
 inline Problem make_problem(const Joints& start, const Joints& goal, std::vector<Sphere> spheres,
                             const PlannerSettings& settings = {}) {
-  Problem p;
-  p.model = std::make_shared<CollisionModel>(irb120(), std::move(spheres));
-  p.start = start;
-  p.goal = goal;
-  p.goal_position_m = p.model->kinematics().flange_position(goal);
-  p.settings = settings;
-  return p;
+  return apfstar::make_problem(std::make_shared<CollisionModel>(irb120(), std::move(spheres)), start, goal, settings);
 }
 
 /// Eq. (24): the flange's distance from the target at the path's last configuration.

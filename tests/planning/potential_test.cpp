@@ -65,7 +65,7 @@ TEST(JointPotential, GradientMatchesCentralFiniteDifferencesNearObstacles) {
   int active = 0;
   for (int k = 0; k < cases; ++k) {
     const NearScene s = near_scene(rng, 0.01, 0.14);
-    PotentialParams p;
+    FieldSettings p;
     p.repel_self = k % 2 == 0;
     const Vec3 target = s.model->kinematics().flange_position(s.goal);
     const JointPotential u(*s.model, s.goal, target, p);
@@ -78,7 +78,7 @@ TEST(JointPotential, GradientMatchesCentralFiniteDifferencesNearObstacles) {
                          << "\n numeric  " << fd.transpose();
     // Count the cases where the repulsion really contributes.
     const JointPotential attractive_only(*s.model, s.goal, target, [&] {
-      PotentialParams a = p;
+      FieldSettings a = p;
       a.k_repulsive = 0.0;
       return a;
     }());
@@ -92,7 +92,7 @@ TEST(JointPotential, GradientMatchesFiniteDifferencesForOtherSafeDistancePowers)
   for (const double n : {0.0, 1.0, 3.0}) {
     for (int k = 0; k < test::scaled(50); ++k) {
       const NearScene s = near_scene(rng, 0.02, 0.14);
-      PotentialParams p;
+      FieldSettings p;
       p.safe_distance_power = n;
       const JointPotential u(*s.model, s.goal, s.model->kinematics().flange_position(s.goal), p);
       Joints g;
@@ -109,7 +109,7 @@ TEST(JointPotential, IsTheAttractiveFieldOfEq18AwayFromObstacles) {
   const CollisionModel model(robot, {{Vec3(5, 5, 5), 0.1}});
   const Joints goal = Joints::Zero();
   const Vec3 target = model.kinematics().flange_position(goal);
-  PotentialParams p;
+  FieldSettings p;
   p.repel_self = false;
   const JointPotential u(model, goal, target, p);
   Joints q;
@@ -141,7 +141,7 @@ TEST(JointPotential, RepulsionIsMeasuredFromTheSurfacesAndVanishesBeyondTheInflu
     const CollisionModel model(robot, {s});
     ASSERT_NEAR(capsule_sphere_distance_m(g.capsules[1], s), d, 1e-12);
     const Vec3 target = model.kinematics().flange_position(goal);
-    PotentialParams p;
+    FieldSettings p;
     p.repel_self = false;
     const JointPotential with(model, goal, target, p);
     const JointPotential without(bare, goal, target, p);
@@ -183,7 +183,7 @@ TEST(JointPotential, SelfCollisionPairsRepelOnlyWhenEnabled) {
   ASSERT_LT(pair.distance_m, 0.15);
   const Joints goal = Joints::Zero();
   const Vec3 target = model.kinematics().flange_position(goal);
-  PotentialParams on, off;
+  FieldSettings on, off;
   off.repel_self = false;
   const JointPotential u_on(model, goal, target, on), u_off(model, goal, target, off);
   EXPECT_GT(u_on.value(q), u_off.value(q));
@@ -195,7 +195,7 @@ TEST(JointPotential, SelfCollisionPairsRepelOnlyWhenEnabled) {
 
 TEST(CartesianPotential, ForceIsMinusTheGradientOfEqs7To9) {
   std::mt19937_64 rng(99);
-  PotentialParams p;
+  FieldSettings p;
   for (int k = 0; k < test::scaled(500); ++k) {
     const Vec3 x(test::uniform(rng, -0.6, 0.6), test::uniform(rng, -0.6, 0.6), test::uniform(rng, 0, 0.9));
     const Vec3 target(test::uniform(rng, -0.6, 0.6), test::uniform(rng, -0.6, 0.6), test::uniform(rng, 0, 0.9));
@@ -224,7 +224,7 @@ TEST(CartesianPotential, JacobianTransposeForceIsMinusTheJointGradientOfTheCarte
   std::mt19937_64 rng(5);
   const Robot robot = irb120();
   const ForwardKinematics fk(robot);
-  PotentialParams p;
+  FieldSettings p;
   for (int k = 0; k < test::scaled(300); ++k) {
     const Joints q = test::random_joints(robot, rng);
     const Vec3 x = fk.flange_position(q);
@@ -245,7 +245,7 @@ TEST(CartesianPotential, JacobianTransposeForceIsMinusTheJointGradientOfTheCarte
 }
 
 TEST(CartesianPotential, RepulsionUsesTheSurfaceDistance) {
-  PotentialParams p;
+  FieldSettings p;
   const Sphere s{Vec3(0, 0, 0), 0.1};
   const Vec3 target(10, 0, 0);
   const CartesianPotential u({s}, target, p);

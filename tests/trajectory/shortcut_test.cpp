@@ -1,6 +1,6 @@
 // The shortcut and smoothing passes: certified, never longer, same ends, deterministic; on 1,000
 // seeded zig-zag paths in random scenes, and on named cases.
-#include "apfstar/trajectory/shortcut.hpp"
+#include "apfstar/trajectory/shortening.hpp"
 
 #include <gtest/gtest.h>
 

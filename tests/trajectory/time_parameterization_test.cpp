@@ -8,7 +8,7 @@
 
 #include "apfstar/core/error.hpp"
 
-#include "apfstar/trajectory/shortcut.hpp"
+#include "apfstar/trajectory/shortening.hpp"
 #include "trajectory/trajectory_fixtures.hpp"
 
 namespace apfstar {

@@ -93,7 +93,7 @@ TEST(ViewPage, EmbedsEveryWaypointExactlyAndTheRobotsDhConstants) {
   // Three link capsules and the base column; the base column does not move.
   ASSERT_EQ(d["robot"]["capsules"].size(), 4u);
   EXPECT_EQ(d["robot"]["capsules"][3]["moving"], false);
-  EXPECT_EQ(d["influence_m"].get<double>(), s.planner.influence_m);
+  EXPECT_EQ(d["influence_m"].get<double>(), s.planner.field.influence_m);
 }
 
 TEST(ViewPage, IsSelfContained) {

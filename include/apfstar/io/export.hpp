@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "apfstar/collision/collision_model.hpp"
+#include "apfstar/pipeline/pipeline.hpp"
 #include "apfstar/trajectory/time_parameterization.hpp"
 
 namespace apfstar {
@@ -133,6 +134,11 @@ struct ExportSource {
 };
 
 [[nodiscard]] std::string export_text(ExportFormat format, const ExportSource& source);
+
+/// The export source of a successful, timed pipeline run (result.trajectory set): its final path
+/// and trajectory, the clearance its blends kept, and where it came from.
+[[nodiscard]] ExportSource export_source(const Problem& problem, const PipelineResult& result,
+                                         const std::string& scenario_file, const std::string& report_file);
 
 /// What `apfstar export` needs from a report.json: the final path, the timing settings that
 /// reproduce its trajectory, and where it came from. Raises InputError naming the file and key

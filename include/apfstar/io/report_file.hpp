@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "apfstar/io/scenario_file.hpp"
+#include "apfstar/pipeline/pipeline.hpp"
 #include "apfstar/planning/path_metrics.hpp"
 #include "apfstar/planning/problem.hpp"
 #include "apfstar/planning/result.hpp"
@@ -20,28 +21,17 @@ namespace apfstar {
 [[nodiscard]] nlohmann::json report_json(const Problem& problem, const PlanResult& result,
                                          const PathMetrics& metrics, const std::string& scenario_file);
 
-/// The path reported in place of the planner's own (shortened and smoothed, docs/trajectories.md).
-struct FinalPath {
-  std::vector<Joints> path;
-  PathMetrics metrics;
-  /// The report's `shortening` object: what the passes did and with which settings.
-  nlohmann::json shortening;
-};
-
-/// As above, with `path`, `path_length_m`, `joint_path_length_rad`, `waypoints`,
-/// `min_clearance_m` and `target_error_m` those of `final_path`; `raw` holds the planner's path
-/// and the same measurements of it (`raw_path_length_m` is raw.path_length_m); `success` also
-/// requires the final path to be certified.
-[[nodiscard]] nlohmann::json report_json(const Problem& problem, const PlanResult& result,
-                                         const PathMetrics& raw_metrics, const std::string& scenario_file,
-                                         const FinalPath& final_path);
-
-/// Adds `trajectory_duration_s` and the `trajectory` object (docs/trajectories.md): the timing
-/// settings that reproduce it (`speed_scale`, `sample_rate_hz`, `blend_deviation_rad` (and _deg),
-/// `blend_clearance_m`), the limits applied, what became of the corners, the sample count, and
-/// the time the parameterization took (`time_s`).
-void add_trajectory(nlohmann::json& report, const TimedPath& timed, const TimingSettings& settings,
-                    const JointLimits& limits, double time_s);
+/// The report of a pipeline run (pipeline/pipeline.hpp): as above for the planner's result, then
+/// `path`, `path_length_m`, `joint_path_length_rad`, `waypoints`, `min_clearance_m` and
+/// `target_error_m` those of the final path; `raw` holds the planner's path and the same
+/// measurements of it (`raw_path_length_m` is raw.path_length_m); `shortening` says what the
+/// shortening stage did; `stage_times_s` each stage's wall time; `success` is result.success();
+/// and, for a timed plan, `trajectory_duration_s` and the `trajectory` object (docs/trajectories.md):
+/// the timing settings that reproduce it (`speed_scale`, `sample_rate_hz`, `blend_deviation_rad`
+/// (and _deg), `blend_clearance_m`), the limits applied, what became of the corners, the sample
+/// count, and the time the parameterization took (`time_s`).
+[[nodiscard]] nlohmann::json report_json(const Problem& problem, const PipelineResult& result,
+                                         const std::string& scenario_file);
 
 /// The timing settings a report's `trajectory` object names (for `apfstar export`); raises
 /// InputError naming `file` and the key when the object is missing or malformed.

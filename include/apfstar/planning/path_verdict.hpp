@@ -3,6 +3,7 @@
 // shows or sends a path another command would refuse.
 #pragma once
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -40,10 +41,13 @@ struct PathVerdict {
 /// Joint values read back from 17-digit text are exact; this only absorbs hand-edited files.
 inline constexpr double kStartTolerance_rad = 1e-9;
 
-/// Judges `path` (at least one waypoint) against the problem.
-[[nodiscard]] PathVerdict judge_path(const Problem& problem, const std::vector<Joints>& path);
+/// Judges `path` (at least one waypoint) against the problem; `checks` certify the segments (a
+/// read-back path: margin 0, touching is the limit; a planner's success: its clearance margin).
+[[nodiscard]] PathVerdict judge_path(const Problem& problem, const std::vector<Joints>& path,
+                                     const MotionCheckSettings& checks = {});
 /// Limits and segments only, for a scene whose start or goal does not resolve.
-[[nodiscard]] PathVerdict judge_path(const CollisionModel& model, const std::vector<Joints>& path);
+[[nodiscard]] PathVerdict judge_path(const CollisionModel& model, const std::vector<Joints>& path,
+                                     const MotionCheckSettings& checks = {});
 
 /// What a command requires of a path it read.
 enum class PathUse {
@@ -52,12 +56,23 @@ enum class PathUse {
   kExport,  ///< all of it: within the limits, from the start, to the goal, every segment certified
 };
 
-/// Raises InputError "FILE: waypoint K: joint J = X deg is outside its limits [A, B] deg",
-/// "FILE: waypoint 0 is not the scenario's start (joint J differs by X deg)", "FILE: the last
-/// waypoint is X m from the goal, beyond the goal tolerance of Y m" or "FILE: segment K
-/// (waypoints K to K+1) is not collision-free: PAIR (at T% of its length)" for the first failure
-/// that `use` does not allow (start and goal only when judged against a problem; kExport requires
-/// that).
+/// The first failure that `use` does not allow, in words ("waypoint K: joint J = X deg is outside
+/// its limits [A, B] deg", "waypoint 0 is not the scenario's start (a joint differs by X deg)",
+/// "the last waypoint is X m from the goal, beyond the goal tolerance of Y m", "segment K
+/// (waypoints K to K+1) is not collision-free: PAIR at T% of its length"), or nothing.
+[[nodiscard]] std::optional<std::string> path_failure(const PathVerdict& verdict, const CollisionModel& model,
+                                                      PathUse use);
+
+/// The one re-certification of a planner's success, for `apfstar bench`, the OMPL baselines and the
+/// tests: a path from the start, within the limits, every segment certified with the problem's
+/// clearance_margin_m, to the goal. Why not in words (path_failure, or "the path is empty").
+[[nodiscard]] std::optional<std::string> certification_failure(const Problem& problem,
+                                                               const std::vector<Joints>& path);
+
+/// Raises InputError "FILE: " + path_failure(...) for the first failure that `use` does not allow
+/// (start and goal only when judged against a problem; kExport requires that), with a hint for a
+/// file: ": not the scenario it was planned in?" after a wrong start, ": nothing to export" after
+/// a missed goal.
 void require_path(const PathVerdict& verdict, const CollisionModel& model, const std::string& file,
                   PathUse use);
 

@@ -17,7 +17,7 @@
 //   (known-issues.md); measured from the surface, d_o means what it says for every radius.
 // - The modified repulsion acts on EVERY link capsule (each pair capsule x obstacle within d_o
 //   is one term of the sum), not only on the end effector: the links are what collide.
-//   Optionally the robot's self-collision pairs repel too (PotentialParams::repel_self), with the
+//   Optionally the robot's self-collision pairs repel too (FieldSettings::repel_self), with the
 //   same form and range.
 // - The paper's Eq. (11) and its update q_{i+1} = q_i - lambda F have opposite signs (as printed
 //   the update climbs); the planners descend the potential, -grad U.
@@ -37,17 +37,6 @@
 
 namespace apfstar {
 
-/// The gains of both fields (the paper: k_a = k_j = 20, k_r = 25, d_o = 0.15 m, n = 2).
-struct PotentialParams {
-  double k_attractive = 20.0;        ///< k_a, 1/m^2 units of potential
-  double k_joint = 20.0;             ///< k_j, per rad^2
-  double k_repulsive = 25.0;         ///< k_r, every obstacle
-  double influence_m = 0.15;         ///< d_o, surface distance below which a pair repels
-  double safe_distance_power = 2.0;  ///< n of Eq. (20)
-  bool repel_self = true;            ///< self-collision pairs repel too (modified field only)
-};
-
-[[nodiscard]] PotentialParams potential_params(const PlannerSettings& settings);
 
 /// Distances below this are treated as this (the fields are only evaluated at certified,
 /// collision-free configurations; this keeps them finite if they are not).
@@ -57,7 +46,7 @@ inline constexpr double kMinRepulsionDistance_m = 1e-9;
 class CartesianPotential {
  public:
   /// Keeps its own copy of the obstacles.
-  CartesianPotential(std::vector<Sphere> obstacles, const Vec3& target_m, const PotentialParams& params);
+  CartesianPotential(std::vector<Sphere> obstacles, const Vec3& target_m, const FieldSettings& params);
 
   /// U(X) of Eq. (10).
   [[nodiscard]] double value(const Vec3& x_m) const;
@@ -67,7 +56,7 @@ class CartesianPotential {
  private:
   std::vector<Sphere> obstacles_;
   Vec3 target_m_;
-  PotentialParams params_;
+  FieldSettings params_;
 };
 
 /// Eqs. (18)-(21): the modified field in joint space, over all link capsules.
@@ -75,13 +64,13 @@ class JointPotential {
  public:
   /// Keeps a reference to `model`, which must outlive it.
   JointPotential(const CollisionModel& model, const Joints& goal, const Vec3& goal_position_m,
-                 const PotentialParams& params);
+                 const FieldSettings& params);
 
   [[nodiscard]] double value(const Joints& q) const;
   /// U(q), and dU/dq written to `gradient`.
   double value_and_gradient(const Joints& q, Joints& gradient) const;
 
-  [[nodiscard]] const PotentialParams& params() const { return params_; }
+  [[nodiscard]] const FieldSettings& params() const { return params_; }
   [[nodiscard]] const Joints& goal() const { return goal_; }
 
  private:
@@ -91,7 +80,7 @@ class JointPotential {
   const CollisionModel* model_;
   Joints goal_;
   Vec3 goal_position_m_;
-  PotentialParams params_;
+  FieldSettings params_;
 };
 
 }  // namespace apfstar

@@ -1,5 +1,11 @@
-// Planner settings: one struct with the paper's defaults, and a table describing every key so
-// that the scenario file's `planner` section and the command line are read by one mechanism.
+// Planner settings: one small value type per planner and stage, gathered in PlannerSettings with
+// the paper's defaults; and the table of flat keys (a scenario's `planner:` section, `--set
+// KEY=VALUE`) that reads and writes them, so that files and the command line share one mechanism.
+//
+// Which planner reads which part: apf reads `field` and `descent`; apf-joint `field` and
+// `descent`; astar `astar`; apf-astar `field`, `descent`, `astar` and `escape`; the OMPL
+// baselines `ompl`. Every planner reads `budget`, `seed`, `clearance_margin_m` and
+// `goal_tolerance_m`; the stages after planning read `shortening` and `trajectory`.
 #pragma once
 
 #include <cstdint>
@@ -8,33 +14,27 @@
 
 namespace apfstar {
 
-struct PlannerSettings {
-  std::string name = "apf-astar";
-
-  // Potential fields (Eqs. 7-21); the paper's values.
-  double k_attractive = 20.0;       ///< k_a
-  double k_joint = 20.0;            ///< k_j (modified APF only)
-  double k_repulsive = 25.0;        ///< k_r(i), every obstacle
-  double influence_m = 0.15;        ///< d_o: repulsion acts below this distance
-  double safe_distance_power = 2.0; ///< n of the safe-distance factor d(X - X_t)^n (Eq. 20)
-  double step_deg = 2.0;            ///< lambda: gradient step
-  double astar_step_deg = 0.5;      ///< mu: A* joint step
-
-  // Budget. The paper stops at 500 iterations; the defaults serve general scenes.
+/// The shared budget: iterations are APF steps plus A* expansions.
+struct BudgetSettings {
+  /// The paper stops at 500 iterations; the default serves general scenes.
   std::int64_t max_iterations = 200000;
   double time_limit_s = 10.0;
+};
 
-  std::uint64_t seed = 1;
-  /// Keep at least this much clearance on every returned segment (0: touching is the limit).
-  /// 5 mm by default, a margin for a real cell (docs/planners.md, "Safety defaults"); the paper's
-  /// scenarios set 0, the paper's.
-  double clearance_margin_m = 0.005;
-  /// The path counts as reaching the goal when the flange is within this distance of it.
-  double goal_tolerance_m = 1e-6;
+/// The potential fields of both APF planners (the paper: k_a = k_j = 20, k_r = 25, d_o = 0.15 m,
+/// n = 2).
+struct FieldSettings {
+  double k_attractive = 20.0;        ///< k_a (Eqs. 7, 18), 1/m^2 units of potential
+  double k_joint = 20.0;             ///< k_j (Eq. 18, modified field only), per rad^2
+  double k_repulsive = 25.0;         ///< k_r(i) (Eqs. 9, 20), every obstacle
+  double influence_m = 0.15;         ///< d_o: surface distance below which a pair repels
+  double safe_distance_power = 2.0;  ///< n of the safe-distance factor d(X - X_t)^n (Eq. 20)
+  bool repel_self = true;            ///< self-collision pairs repel too (modified field only)
+};
 
-  // Planner design constants (docs/planners.md explains each rule and its default).
-  /// The modified field also repels the robot's self-collision pairs (1) or not (0).
-  std::int64_t repel_self = 1;
+/// The gradient descent of both APF planners and its stopping rules (docs/planners.md).
+struct DescentSettings {
+  double step_deg = 2.0;  ///< lambda: gradient step
   /// Local-minimum rule: window W of APF steps...
   std::int64_t local_minimum_window = 10;
   /// ...stuck when the net joint displacement over W steps is below this fraction of W*lambda...
@@ -45,55 +45,93 @@ struct PlannerSettings {
   std::int64_t goal_check_every = 10;
   /// ...and at every iteration within this joint distance (max norm, deg) of the goal.
   double goal_check_radius_deg = 10.0;
-  /// A*: f = g + w h (weighted A*; w = 1 is the paper's plain A*, 0 is Dijkstra).
-  double astar_weight = 10.0;
-  /// A*: 0 = the 12 axis moves, 1 = all 3^6 - 1 lattice neighbours.
-  std::int64_t astar_full_neighbourhood = 0;
-  /// A*: node expansions allowed for one escape toward one virtual target.
-  std::int64_t astar_max_expansions = 3000;
-  /// Virtual targets: the largest joint offset tried (deg); also half and a quarter of it.
+};
+
+/// The joint-space A* (Eqs. 22-23): the `astar` planner, and the hybrid's escapes.
+struct AStarLatticeSettings {
+  double step_deg = 0.5;  ///< mu: the lattice step
+  /// f = g + w h (weighted A*; w = 1 is the paper's plain A*, 0 is Dijkstra).
+  double weight = 10.0;
+  /// false: the 12 axis moves; true: all 3^6 - 1 lattice neighbours.
+  bool full_neighbourhood = false;
+  /// Node expansions allowed for one escape toward one virtual target (apf-astar).
+  std::int64_t max_expansions = 3000;
+};
+
+/// The hybrid's escapes from local minima: the virtual targets (include/apfstar/planning/apf_astar.hpp).
+struct EscapeSettings {
+  /// The largest joint offset tried (deg); also half and a quarter of it.
   double virtual_target_max_deg = 180.0;
-  /// Virtual targets: this many more in seeded random directions (half at D/2, half at D).
+  /// This many more in seeded random directions (half at D/2, half at D).
   std::int64_t virtual_target_random = 0;
   /// A stuck configuration within this joint distance (deg) of a known minimum is that minimum.
   double tabu_radius_deg = 15.0;
+};
 
-  // OMPL baselines (include/apfstar/baselines/ompl_planner.hpp).
-  /// OMPL's path simplification of the found path: 1 on, 0 off.
-  std::int64_t ompl_simplify = 1;
-  /// Extension distance of rrt-connect and rrt-star in joint space (rad); 0: OMPL's default.
-  double ompl_range_rad = 0.0;
-  /// 1: prm, rrt-star and bit-star stop at their first path; 0: they refine it until time_limit_s.
-  std::int64_t ompl_first_solution = 0;
+/// OMPL's baselines (include/apfstar/baselines/ompl_planner.hpp).
+struct OmplSettings {
+  bool simplify = true;   ///< OMPL's path simplification of the found path
+  double range_rad = 0.0; ///< extension distance of rrt-connect and rrt-star; 0: OMPL's default
+  /// true: prm, rrt-star and bit-star stop at their first path; false: they refine it until the
+  /// time limit.
+  bool first_solution = false;
+};
 
-  // Shortening, smoothing and timing of the found path (include/apfstar/trajectory/).
+/// Shortening and smoothing of the found path (include/apfstar/trajectory/shortening.hpp).
+struct ShorteningSettings {
   /// Random shortcuts tried before the greedy pass (0: greedy only).
   std::int64_t shortcut_attempts = 100;
   /// New segments and blends keep min(this, the planner path's clearance) from obstacles (m).
   double shortcut_clearance_m = 0.01;
   /// Smoothing: how far the path may pass from each corner (deg, joint space); 0: off.
   double smoothing_deviation_deg = 5.0;
-  /// Trajectory: how far the motion may leave the path at a corner (deg); 0: stop at every corner.
-  double blend_deviation_deg = 1.0;
-  /// Trajectory speed scale in (0, 1]: velocity limits times it, acceleration limits times its square.
-  /// A quarter of full speed by default: a safe first run on a real cell (docs/planners.md).
-  double speed_scale = 0.25;
-  /// Trajectory samples per second (trajectory.csv, trajectory.json).
-  double sample_rate_hz = 250.0;
 };
 
-/// One settable key: its name, where it lives in PlannerSettings, its range and meaning.
+/// Timing of the final path (include/apfstar/trajectory/time_parameterization.hpp).
+struct TrajectorySettings {
+  /// How far the motion may leave the path at a corner (deg); 0: stop at every corner.
+  double blend_deviation_deg = 1.0;
+  /// In (0, 1]: velocity limits times it, acceleration limits times its square. A quarter of
+  /// full speed by default: a safe first run on a real cell (docs/planners.md).
+  double speed_scale = 0.25;
+  double sample_rate_hz = 250.0;  ///< trajectory samples per second (trajectory.csv, .json)
+};
+
+struct PlannerSettings {
+  std::string name = "apf-astar";  ///< one of registry/planners.hpp's planner_names()
+  std::uint64_t seed = 1;          ///< of every random choice (planners, shortcuts)
+  /// Keep at least this much clearance on every returned segment (0: touching is the limit).
+  /// 5 mm by default, a margin for a real cell (docs/planners.md, "Safety defaults"); the paper's
+  /// scenarios set 0, the paper's.
+  double clearance_margin_m = 0.005;
+  /// The path counts as reaching the goal when the flange is within this distance of it.
+  double goal_tolerance_m = 1e-6;
+
+  BudgetSettings budget;
+  FieldSettings field;
+  DescentSettings descent;
+  AStarLatticeSettings astar;
+  EscapeSettings escape;
+  OmplSettings ompl;
+  ShorteningSettings shortening;
+  TrajectorySettings trajectory;
+};
+
+/// One settable key: its flat name (as the scenario's `planner:` section and `--set` spell it),
+/// the value it reaches inside PlannerSettings, its range and meaning. Exactly one accessor is set.
 struct SettingKey {
-  enum class Kind { kText, kReal, kInteger };
+  enum class Kind { kText, kReal, kInteger, kUnsigned, kBool };
   const char* key;
   Kind kind;
   double min_value;
   double max_value;
   const char* help;
-  std::string PlannerSettings::*text = nullptr;
-  double PlannerSettings::*real = nullptr;
-  std::int64_t PlannerSettings::*integer = nullptr;
-  std::uint64_t PlannerSettings::*unsigned_integer = nullptr;
+  std::string& (*text)(PlannerSettings&) = nullptr;
+  double& (*real)(PlannerSettings&) = nullptr;
+  std::int64_t& (*integer)(PlannerSettings&) = nullptr;
+  std::uint64_t& (*unsigned_integer)(PlannerSettings&) = nullptr;
+  /// A switch: 0 or 1 in files (as before it was a bool), also true or false.
+  bool& (*boolean)(PlannerSettings&) = nullptr;
 };
 
 /// Every key of the scenario's `planner` section.

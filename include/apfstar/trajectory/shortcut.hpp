@@ -1,8 +1,8 @@
-// Shortening and smoothing of certified joint paths (issue #7): what `apfstar plan` does to the
-// planner's path before reporting it. docs/trajectories.md states every rule.
+// The shortcut pass over certified joint paths (docs/trajectories.md states every rule); the
+// smoothing pass is smoothing.hpp, and the stage that runs both on a planner's path shortening.hpp.
 //
-// Both passes take a path whose every straight joint segment is certified collision-free
-// (check_segment) and return one that is again certified segment by segment (every segment of
+// Both passes (this one and smoothing.hpp's) take a path whose every straight joint segment is
+// certified collision-free (check_segment) and return one that is again certified segment by segment (every segment of
 // the output was itself passed to check_segment with the given settings, so check_path on the
 // output agrees), starts and ends at the same configurations (bit for bit), and is never longer
 // than its input in joint space (sum of Euclidean steps) nor in end-effector length as measured
@@ -14,8 +14,6 @@
 #include <vector>
 
 #include "apfstar/collision/motion_check.hpp"
-#include "apfstar/planning/path_metrics.hpp"
-#include "apfstar/planning/settings.hpp"
 
 namespace apfstar {
 
@@ -55,55 +53,5 @@ struct ShortcutResult {
 [[nodiscard]] ShortcutResult shortcut_path(const CollisionModel& model,
                                            std::span<const Joints> path,
                                            const ShortcutSettings& settings = {});
-
-struct SmoothingSettings {
-  /// delta: how far the smoothed path may pass from each corner (joint space, rad; see
-  /// blended_path.hpp). 0 turns smoothing off.
-  double deviation_rad = deg_to_rad(5.0);
-  /// Each arc is sampled into chords turning by at most this angle.
-  double chord_angle_rad = deg_to_rad(3.0);
-  /// Where a corner's chords are not certified or not shorter, delta is halved up to this many
-  /// times; then the corner is kept as it was.
-  int max_halvings = 4;
-  MotionCheckSettings motion;
-};
-
-struct SmoothingResult {
-  std::vector<Joints> path;
-  int smoothed_corners = 0;  ///< corners replaced by a sampled arc
-  int kept_corners = 0;      ///< corners left as they were (certification or length failed)
-  int segment_checks = 0;
-};
-
-/// The smoothing pass: every corner is replaced by the sampled circular blend of BlendedPath
-/// (chords, not the arc, form the new path: each chord and each remaining straight piece is
-/// certified by check_segment). A corner is smoothed when its chords are certified and shorter
-/// (joint length; flange length sampled at 4 deg); corners whose blend fails are kept (after the
-/// halvings). The result is verified with flange_path_length_m: while it is longer than the input
-/// (coarse decisions, or the legs' changed sampling), the corner with the smallest saving is kept
-/// too.
-[[nodiscard]] SmoothingResult smooth_path(const CollisionModel& model, std::span<const Joints> path,
-                                          const SmoothingSettings& settings = {});
-
-/// Both passes as `apfstar plan` applies them to a planner's path, from a scenario's settings.
-struct ShortenedPath {
-  std::vector<Joints> path;  ///< the final path (the input when nothing could be done)
-  /// The clearance new segments kept: min(shortcut_clearance_m, the input's smallest certified
-  /// clearance), at least clearance_margin_m; 0 when that is below twice the contact tolerance.
-  double clearance_kept_m = 0.0;
-  ShortcutResult shortcut;
-  SmoothingResult smoothing;
-};
-
-/// shortcut_path (shortcut_attempts, seed) then smooth_path (smoothing_deviation_deg; 0 skips it),
-/// both keeping ShortenedPath::clearance_kept_m. `measured`: measure_path of `path` in `model`
-/// (its min_clearance_m, infinite without obstacles, and its path_length_m are used).
-[[nodiscard]] ShortenedPath shorten_path(const CollisionModel& model, std::span<const Joints> path,
-                                         const PathMetrics& measured,
-                                         const PlannerSettings& settings);
-
-/// The clearance rule of ShortenedPath::clearance_kept_m.
-[[nodiscard]] double clearance_to_keep_m(double input_clearance_m, const PlannerSettings& settings,
-                                         const MotionCheckSettings& checks = {});
 
 }  // namespace apfstar
