@@ -102,7 +102,7 @@ int run(const Options& o) {
       view_note = " (no view.html: the viewer draws DH robots only, not URDF joint-origin chains)";
     } else if (view_page_available()) {
       write_file_atomically(o.out + "/view.html",
-                            render_view_html(scenario, {view_path_from_report(report, report_path)}));
+                            render_view_html(scenario, {view_path_of(problem, result, o.scenario)}));
       view_note = ", " + o.out + "/view.html";
     } else {
       view_note = " (no view.html: this build has no viewer page; see docs/viewer.md)";

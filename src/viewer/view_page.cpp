@@ -237,6 +237,21 @@ ViewPath view_path_from_report(const json& report, const std::string& where) {
   return v;
 }
 
+ViewPath view_path_of(const Problem& problem, const PipelineResult& result, const std::string& scenario) {
+  ViewPath v;
+  v.planner = result.planner.planner;
+  v.status = to_string(result.planner.status);
+  v.success = result.success();
+  v.message = result.planner.message;
+  v.scenario = scenario;
+  v.path = result.path;
+  v.goal_joints = problem.goal;
+  v.goal_position_m = problem.goal_position_m;
+  // JSON has no infinity: a report says null for "nothing to hit", and so does this.
+  if (std::isfinite(result.metrics.min_clearance_m)) v.min_clearance_m = result.metrics.min_clearance_m;
+  return v;
+}
+
 ViewPath read_view_path(const std::string& file) {
   const std::string text = io::read_text_file(file);
   const auto first = text.find_first_not_of(" \t\r\n");

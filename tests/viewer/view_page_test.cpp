@@ -15,6 +15,7 @@
 #include <random>
 
 #include "apfstar/core/error.hpp"
+#include "apfstar/io/report_file.hpp"
 #include "apfstar/planning/problem.hpp"
 #include "test_support.hpp"
 
@@ -171,6 +172,30 @@ TEST(ViewPage, RejectsEmptyOrNonFinitePathsAndBadColors) {
   red.color = "red\"><script>";
   EXPECT_EQ(error_of([&] { (void)render_view_html(s, {red}); }),
             "path 1: color 'red\"><script>' is not of the form #rrggbb");
+}
+
+// `plan` draws its page from the pipeline's result; `view` from the report. Both must be one path.
+TEST(ViewPage, APipelineRunIsTheSamePathAsItsReport) {
+  for (const char* file : {"scenarios/paper-experiment-2.yaml", "scenarios/paper-experiment-1.yaml"}) {
+    const Problem p = resolve_problem(load_scenario(test::source_path(file)));
+    for (const bool shorten : {true, false}) {
+      PipelineOptions o;
+      o.shorten = shorten;
+      const PipelineResult r = run_pipeline(p, o);
+      const ViewPath a = view_path_of(p, r, file);
+      const ViewPath b = view_path_from_report(json::parse(report_json(p, r, file).dump()), "r.json");
+      SCOPED_TRACE(std::string(file) + (shorten ? "" : " --raw"));
+      EXPECT_EQ(a.planner, b.planner);
+      EXPECT_EQ(a.status, b.status);
+      EXPECT_EQ(a.success, b.success);
+      EXPECT_EQ(a.message, b.message);
+      EXPECT_EQ(a.scenario, b.scenario);
+      EXPECT_EQ(a.path, b.path);
+      EXPECT_EQ(a.goal_joints, b.goal_joints);
+      EXPECT_EQ(a.goal_position_m, b.goal_position_m);
+      EXPECT_EQ(a.min_clearance_m, b.min_clearance_m);
+    }
+  }
 }
 
 TEST(ViewPage, ReadsAReportAndNamesWhatIsWrongInOne) {

@@ -14,6 +14,7 @@
 #include <nlohmann/json_fwd.hpp>
 
 #include "apfstar/io/scenario_file.hpp"
+#include "apfstar/pipeline/pipeline.hpp"
 
 namespace apfstar {
 
@@ -37,6 +38,12 @@ struct ViewPath {
 /// ("WHERE: path[3]: expected 6 numbers, got 5") when `path` is missing, empty or malformed, or
 /// another known key has the wrong type. Unknown keys are ignored (reports grow new fields).
 [[nodiscard]] ViewPath view_path_from_report(const nlohmann::json& report, const std::string& where);
+
+/// A pipeline run as a ViewPath, without going through its report: the final path, the
+/// planner's name, status and message, the problem's goal, the final path's clearance.
+/// `scenario`: the scenario file as the report would name it.
+[[nodiscard]] ViewPath view_path_of(const Problem& problem, const PipelineResult& result,
+                                    const std::string& scenario);
 
 /// Reads a report.json, or a path.csv (decided by the content; a CSV sets `path` only).
 /// Raises InputError naming the file.
