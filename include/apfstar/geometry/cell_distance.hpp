@@ -33,11 +33,11 @@
 //   The one exception is the cylinder's rim piece (the point is both beyond a cap plane and
 //   outside the radius: distance to a circle, whose stationarity condition is a quartic). There
 //   f is smooth and convex and the root of f' is found by Newton's method safeguarded by
-//   bisection of the bracket, iterated until the Newton step is below 4 ulps of t (or the
-//   bracket is): quadratic convergence, usually 3 to 5 steps. Because f is convex and the
-//   bracket holds the minimiser t*, f(t) - f(t*) <= |f'(t)| |t - t*|, which at convergence is
-//   at the rounding level of f itself; the distance is evaluated at a real point of the
-//   segment, so it never under-reports by more than rounding. Measured against brute force:
+//   bisection of the bracket, until a Newton step is below 1e-7 in t (or the bracket below 4
+//   ulps): quadratic convergence leaves |t - t*| ~ 1e-14 after that step. Because f is convex
+//   and f'(t*) = 0, f(t) - f(t*) <= |f'(t)| |t - t*| ~ f'' |t - t*|^2, far below the rounding
+//   of f; and the distance is evaluated at a real point of the segment, so it is never below
+//   the true one by more than rounding. Measured against brute force:
 //   tests/geometry/cell_distance_test.cpp (1e-9 m, worst seen ~1e-15 m).
 // - Intersecting: sdf(x(t)) inside the shape is a max of simple functions of t (the box: the
 //   six linear |x_i| - h_i; the cylinder: rho(t) - R, convex, and the two linear cap terms);
@@ -242,7 +242,7 @@ inline double cylinder_surface_point(const Vec3& w, const Vec3& u, double half_l
   if (beyond_cap > 0.0 || beyond_side > 0.0) {
     const double ez = std::max(beyond_cap, 0.0);
     const double er = std::max(beyond_side, 0.0);
-    const double d = std::hypot(ez, er);
+    const double d = std::sqrt(ez * ez + er * er);  // (not std::hypot: several times slower, and no overflow here)
     surface = side * std::min(std::abs(z), half_length) * u + std::min(rho, radius) * radial;
     normal = (ez * side * u + er * radial) / d;
     return d;
@@ -380,7 +380,10 @@ struct CylinderSegment {
     return s.dz != 0.0 ? std::clamp((cap_z - s.z0) / s.dz, lo, hi) : lo;
   }
   // Rim piece: f(t) = (rho - R)^2 + (z - cap_z)^2, smooth and convex; safeguarded Newton on f'.
+  // Stop after a Newton step below 1e-7 (in t): with quadratic convergence the t error left is
+  // ~1e-14, and the distance error is second order in it (f' = 0 at t*), so at rounding level.
   constexpr double kStep = 4.0 * 2.220446049250313e-16;
+  constexpr double kNewtonStop = 1e-7;
   double t = mid;
   for (int iter = 0; iter < 100 && hi - lo > kStep; ++iter) {
     const double rho = s.rho(t);
@@ -394,7 +397,7 @@ struct CylinderSegment {
     const double next = t - step;
     if (g1 > 0.0 && next > lo && next < hi) {
       t = next;
-      if (std::abs(step) <= kStep) break;
+      if (std::abs(step) <= kNewtonStop) break;
     } else {
       t = 0.5 * (lo + hi);
     }
