@@ -224,8 +224,10 @@ class RatioReporter : public benchmark::ConsoleReporter {
       const double ours = get(base + "Ours");
       if (!(ours > 0.0)) continue;
       const double inter = get(base + "OursIntersecting");
-      std::printf("  %-17s ours %6.2f ns | intersecting %6.2f ns | FCL %8.2f ns (%s) | ratio x%.1f\n", pair, ours,
-                  inter, get(base + "Fcl"), std::string(pair) == "CapsuleHalfSpace" ? "collide" : "distance",
+      char inter_text[32] = "     -";  // (no intersecting set for the half-space)
+      if (inter > 0.0) std::snprintf(inter_text, sizeof inter_text, "%6.2f", inter);
+      std::printf("  %-17s ours %6.2f ns | intersecting %s ns | FCL %8.2f ns (%s) | ratio x%.1f\n", pair, ours,
+                  inter_text, get(base + "Fcl"), std::string(pair) == "CapsuleHalfSpace" ? "collide" : "distance",
                   get(base + "Fcl") / ours);
     }
   }
