@@ -55,6 +55,11 @@ foreach(src ${APFSTAR_BROWSER_TESTS})
     ENVIRONMENT "APFSTAR_BINARY=$<TARGET_FILE:apfstar>;APFSTAR_FIXTURES=$<TARGET_FILE:browser_fixtures>;APFSTAR_SOURCE_DIR=${PROJECT_SOURCE_DIR};APFSTAR_CHROMIUM=${APFSTAR_CHROMIUM};APFSTAR_TEST_OUT=${CMAKE_CURRENT_BINARY_DIR}/browser/${name}")
 endforeach()
 
+# ---- Formatting (tests/format/format_test.sh): every C++ file as .clang-format says. Label
+# "format"; skipped (77) without clang-format.
+add_test(NAME format_clang_format COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/format/format_test.sh ${PROJECT_SOURCE_DIR})
+set_tests_properties(format_clang_format PROPERTIES LABELS format SKIP_RETURN_CODE 77 TIMEOUT 300)
+
 # ---- The installed package (tests/install/install_test.sh): install, the installed tool from
 # another folder, and examples/consumer built against the package. Needs the whole build; the
 # release suite runs it (the sanitizer build's libraries need the sanitizers' runtime to link).
