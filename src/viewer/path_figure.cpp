@@ -23,7 +23,7 @@ extern char** environ;
 namespace apfstar {
 namespace {
 
-// The viewer's colors (viewer/src/main.js).
+// The viewer's colors (viewer/src/palette.js).
 constexpr const char* kObstacleColor = "#f0a500";
 constexpr const char* kStartColor = "#2ca02c";
 constexpr const char* kGoalColor = "#e377c2";
