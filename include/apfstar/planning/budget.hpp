@@ -2,13 +2,25 @@
 // clock. The clock is read at most every `kClockEvery` iterations so that cheap iterations rarely
 // touch it, and at every iteration while iterations are slow (an A* expansion in a tight cage, a
 // sanitizer build): the time budget is overrun by about one iteration at most, never by 32.
+// The clock is steady_clock unless the caller passes another: tests drive a fake one and say
+// exactly at which iteration the budget trips, whatever the machine's load.
 #pragma once
 
 #include <algorithm>
 #include <chrono>
 #include <cstdint>
+#include <functional>
+#include <utility>
 
 namespace apfstar {
+
+/// A clock for PlanBudget: seconds from any fixed origin, never decreasing.
+using BudgetClock = std::function<double()>;
+
+/// steady_clock in seconds: the planners' clock.
+inline double steady_clock_s() {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
+}
 
 class PlanBudget {
  public:
@@ -18,10 +30,12 @@ class PlanBudget {
   /// less than this, and falls back to 1 when they take more.
   static constexpr double kClockStrideS = 1e-3;
 
-  PlanBudget(std::int64_t max_iterations, double time_limit_s)
+  /// Starts the time budget now, on `clock`.
+  PlanBudget(std::int64_t max_iterations, double time_limit_s, BudgetClock clock = steady_clock_s)
       : max_iterations_(max_iterations),
         time_limit_s_(time_limit_s),
-        start_(std::chrono::steady_clock::now()) {}
+        clock_(std::move(clock)),
+        start_s_(clock_()) {}
 
   /// Counts one iteration. False (and nothing counted) when the iteration or time budget is
   /// spent; then iterations_spent() or time_spent() says which.
@@ -52,14 +66,14 @@ class PlanBudget {
   [[nodiscard]] std::int64_t remaining() const { return max_iterations_ - iterations_; }
   [[nodiscard]] bool time_spent() const { return out_of_time_; }
   [[nodiscard]] bool exhausted() const { return out_of_time_ || iterations_ >= max_iterations_; }
-  [[nodiscard]] double elapsed_s() const {
-    return std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
-  }
+  /// Reads the clock: the seconds since the budget started.
+  [[nodiscard]] double elapsed_s() const { return clock_() - start_s_; }
 
  private:
   std::int64_t max_iterations_;
   double time_limit_s_;
-  std::chrono::steady_clock::time_point start_;
+  BudgetClock clock_;
+  double start_s_;  ///< clock_() when the budget started
   std::int64_t iterations_ = 0;
   std::int64_t next_clock_ = 0;  ///< the iteration count at which the clock is read next
   std::int64_t stride_ = 1;
