@@ -1,12 +1,11 @@
 // One harness every planner must pass: seeded random scenes, every path certified and densely
 // re-checked, within the limits, from the start, to the goal on success; failures return
 // certified partial paths; the same seed gives the same path; worlds with no way out end with a
-// non-success status within the budget.
+// non-success status, on the time budget when iterations are unlimited.
 #include <gtest/gtest.h>
 
-#include <chrono>
+#include <cmath>
 #include <cstdio>
-#include <cstdlib>
 #include <map>
 #include <random>
 #include <string>
@@ -103,47 +102,10 @@ TEST(PlannerHarness, EveryPlannerReturnsCertifiedPathsOnSeededRandomScenes) {
   EXPECT_GT(successes["apf-astar"], successes["apf-joint"]);
 }
 
-/// The arm at `q` with its forearm and wrist inside a cage of small spheres 0.5 mm from them, in
-/// many directions around each, so that nearly every step of 0.5 deg or more collides (the
-/// upper arm is left out: every configuration passes its shoulder end, so caging it would leave
-/// no valid goal anywhere).
-Problem boxed_in(const Joints& q, const PlannerSettings& settings) {
-  const Robot robot = irb120();
-  const CollisionModel bare(robot, {});
-  LinkGeometry g;
-  bare.geometry(q, g);
-  std::vector<Sphere> cage;
-  const double r = 0.02;
-  for (const int c : {1, 2}) {
-    const Capsule& cap = g.capsules[c];
-    const Vec3 axis = (cap.b_m - cap.a_m).normalized();
-    Vec3 side = axis.unitOrthogonal();
-    for (int k = 0; k <= 4; ++k) {
-      const Vec3 p = cap.a_m + (k / 4.0) * (cap.b_m - cap.a_m);
-      for (int a = 0; a < 8; ++a) {
-        const Vec3 dir = Eigen::AngleAxisd(a * kPi / 4, axis) * side;
-        cage.push_back({p + dir * (cap.radius_m + r + 0.0005), r});
-      }
-    }
-    cage.push_back({cap.a_m - axis * (cap.radius_m + r + 0.0005), r});
-    cage.push_back({cap.b_m + axis * (cap.radius_m + r + 0.0005), r});
-  }
-  // Keep the spheres clear of every capsule (those near a joint touch the next link too).
-  std::erase_if(cage, [&](const Sphere& s) { return !(CollisionModel(robot, {s}).clearance_m(q) > 0.0002); });
-  Problem p;
-  p.model = std::make_shared<CollisionModel>(robot, cage);
-  p.start = q;
-  p.goal = q;
-  p.goal[0] += deg_to_rad(90);
-  p.goal_position_m = p.model->kinematics().flange_position(p.goal);
-  p.settings = settings;
-  return p;
-}
-
 TEST(PlannerHarness, AWorldWithNoWayOutEndsWithoutSuccessWithinTheBudget) {
   Joints q;
   q << 0.3, 0.2, -0.3, 0.5, 0.6, 0.0;
-  const Problem cage = boxed_in(q, cage_settings("apf-astar"));
+  const Problem cage = test::boxed_in(q, cage_settings("apf-astar"));
   const CollisionModel& model = *cage.model;
   ASSERT_GT(model.clearance_m(q), 0.0);
   // Every single-joint step of lambda from the start collides, except joint 6 (which turns the
@@ -200,43 +162,33 @@ TEST(PlannerHarness, AStartInCollisionIsReportedAndNothingIsPlanned) {
   }
 }
 
-/// The constant of the time bound: 50 ms, times APFSTAR_TIME_SLACK (default 1; 20 when the
-/// case scale is below 1, as in the sanitizer build, whose collision checks are 10-50 times
-/// slower: OMPL's prm measured 0.6 s there for a 0.2 s budget).
-double time_slack_s() {
-  if (const char* f = std::getenv("APFSTAR_TIME_SLACK")) return 0.05 * std::atof(f);
-  const char* scale = std::getenv("APFSTAR_TEST_SCALE");
-  return 0.05 * (scale && std::atof(scale) < 1.0 ? 20.0 : 1.0);
-}
-
-/// A correctness bound, not a speed test: with unlimited iterations, a hard world (the cage with
-/// the goal outside: no way out) and 0.2 s, every planner returns within 1.1 x 0.2 s plus a
-/// constant, with a valid, non-successful result; the OMPL baselines too.
-TEST(PlannerHarness, EveryPlannerHonoursItsTimeBudgetInAWorldWithNoWayOut) {
+/// With unlimited iterations, a hard world (the cage with the goal outside: no way out) and a
+/// 20 ms budget, every planner that searches (A*, apf-astar, the OMPL baselines) stops on its
+/// time budget, and the pure descents (apf, apf-joint), whose first step collides, stop blocked
+/// at once; every result valid and non-successful. The budget is far shorter than A*'s search of
+/// the whole cage (about 5000 expansions of 12 segment checks, then kNoPath), so every searcher
+/// is still searching when it is spent, however fast the machine. How soon after the budget a
+/// planner stops depends on the machine's load and is not asserted: bench/time_budget_bench.cpp
+/// measures it, and PlanBudget's tests pin the iteration at which the budget trips on a fake clock.
+TEST(PlannerHarness, EveryPlannerStopsOnItsTimeBudgetInAWorldWithNoWayOut) {
   Joints q;
   q << 0.3, 0.2, -0.3, 0.5, 0.6, 0.0;
-  const Problem cage = boxed_in(q, cage_settings("apf-astar"));
+  const Problem cage = test::boxed_in(q, cage_settings("apf-astar"));
   std::mt19937_64 rng(8);
-  Joints outside;
-  do {
-    outside = test::random_joints(cage.model->robot(), rng);
-  } while (!(cage.model->clearance_m(outside) > 0.01) || std::abs(outside[0] - q[0]) < deg_to_rad(60));
-  const double budget_s = 0.2;
-  const double bound_s = 1.1 * budget_s + time_slack_s();
+  const Joints outside = test::goal_outside_cage(cage, q, rng);
   for (const std::string& name : kAllPlanners) {
     Problem p = cage;
     p.settings = cage_settings(name);
     p.settings.max_iterations = 1'000'000'000;
     p.settings.astar_max_expansions = 1'000'000'000;
-    p.settings.time_limit_s = budget_s;
+    p.settings.time_limit_s = 0.02;
     p.goal = outside;
     p.goal_position_m = cage.model->kinematics().flange_position(outside);
-    const auto t0 = std::chrono::steady_clock::now();
     const PlanResult r = plan(p);
-    const double wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    std::printf("[ budget   ] %-11s %.3f s wall for a %.1f s budget (bound %.3f s): %s\n", name.c_str(), wall_s,
-                budget_s, bound_s, to_string(r.status));
-    EXPECT_LE(wall_s, bound_s) << name << ": " << r.message;
+    std::printf("[ budget   ] %-11s %s after %lld iterations\n", name.c_str(), to_string(r.status),
+                static_cast<long long>(r.iterations));
+    const bool descent = name == "apf" || name == "apf-joint";
+    EXPECT_EQ(r.status, descent ? PlanStatus::kBlocked : PlanStatus::kTimeBudget) << name << ": " << r.message;
     EXPECT_FALSE(r.success()) << name << ": " << r.message;
     ASSERT_FALSE(r.path.empty()) << name;
     EXPECT_EQ(r.path.front(), p.start) << name;

@@ -177,4 +177,51 @@ inline int dense_recheck(const CollisionModel& model, const std::vector<Joints>&
   return -1;
 }
 
+/// The arm at `q` with its forearm and wrist inside a cage of small spheres 0.5 mm from them, in
+/// many directions around each, so that nearly every step of 0.5 deg or more collides (the
+/// upper arm is left out: every configuration passes its shoulder end, so caging it would leave
+/// no valid goal anywhere).
+inline Problem boxed_in(const Joints& q, const PlannerSettings& settings) {
+  const Robot robot = irb120();
+  const CollisionModel bare(robot, {});
+  LinkGeometry g;
+  bare.geometry(q, g);
+  std::vector<Sphere> cage;
+  const double r = 0.02;
+  for (const int c : {1, 2}) {
+    const Capsule& cap = g.capsules[c];
+    const Vec3 axis = (cap.b_m - cap.a_m).normalized();
+    Vec3 side = axis.unitOrthogonal();
+    for (int k = 0; k <= 4; ++k) {
+      const Vec3 p = cap.a_m + (k / 4.0) * (cap.b_m - cap.a_m);
+      for (int a = 0; a < 8; ++a) {
+        const Vec3 dir = Eigen::AngleAxisd(a * kPi / 4, axis) * side;
+        cage.push_back({p + dir * (cap.radius_m + r + 0.0005), r});
+      }
+    }
+    cage.push_back({cap.a_m - axis * (cap.radius_m + r + 0.0005), r});
+    cage.push_back({cap.b_m + axis * (cap.radius_m + r + 0.0005), r});
+  }
+  // Keep the spheres clear of every capsule (those near a joint touch the next link too).
+  std::erase_if(cage, [&](const Sphere& s) { return !(CollisionModel(robot, {s}).clearance_m(q) > 0.0002); });
+  Problem p;
+  p.model = std::make_shared<CollisionModel>(robot, cage);
+  p.start = q;
+  p.goal = q;
+  p.goal[0] += deg_to_rad(90);
+  p.goal_position_m = p.model->kinematics().flange_position(p.goal);
+  p.settings = settings;
+  return p;
+}
+
+/// A collision-free goal (clearance above 1 cm) far outside the cage of boxed_in(q, ...): joint 1
+/// at least 60 deg from q's, drawn from `rng`.
+inline Joints goal_outside_cage(const Problem& cage, const Joints& q, std::mt19937_64& rng) {
+  Joints outside;
+  do {
+    outside = random_joints(cage.model->robot(), rng);
+  } while (!(cage.model->clearance_m(outside) > 0.01) || std::abs(outside[0] - q[0]) < deg_to_rad(60));
+  return outside;
+}
+
 }  // namespace apfstar::test
