@@ -1,7 +1,8 @@
 // The viewer page in a real browser (Debian's chromium via playwright-core): it loads from
 // file:// with no console errors and no network, holds the expected scene, computes the same
 // kinematics as C++, plays, shows its colors; the paper's Experiment II page stays under 2 MB;
-// and a 10,000-waypoint page's frame rate is measured and printed.
+// and a 10,000-waypoint page plays, its frame rate measured and printed (never asserted: the
+// machine's load decides it).
 // Run: ctest --preset release -L browser   (or: node tests/browser/viewer.test.mjs with the
 // environment of tests/CMakeLists.txt).
 import { test, before, after } from 'node:test';
@@ -169,23 +170,30 @@ test("the workspace page shows the sampled point cloud (Fig. 6)", async () => {
   await page.close();
 });
 
-test('a 10,000-waypoint report plays smoothly (frame rate measured and printed)', async () => {
+test('a 10,000-waypoint report plays (frames counted; the frame rate printed, not asserted)', async () => {
   const size = statSync(pages.dense).size;
   const { page, errors } = await openPage(browser, pages.dense);
   const s = await page.evaluate(() => window.apfstarScene.paths[0]);
   assert.equal(s.waypoints, 10000);
+  // Waits count frames, not seconds: a playback draws at least 32 frames (each advances at most
+  // 0.25 s of its 8 s), however slow the machine, so 30 frames always come while playing. The
+  // first 10 let the resolution adapt (software GL); the rate is taken over the next 20.
+  const frames = () => page.evaluate(() => window.apfstarScene.stats());
+  const atLeast = (n) => page.waitForFunction((k) => window.apfstarScene.stats().frames >= k, n, { timeout: 120000 });
+  const start = await frames();
   await page.click('#play');
-  await page.waitForTimeout(1500); // the resolution adapts in the first second (software GL)
-  const a = await page.evaluate(() => window.apfstarScene.stats());
-  await page.waitForTimeout(3000);
-  const b = await page.evaluate(() => window.apfstarScene.stats());
+  await atLeast(start.frames + 10);
+  const a = await frames();
+  await atLeast(a.frames + 20);
+  const b = await frames();
+  assert.ok(b.frames >= a.frames + 20);
+  assert.ok(await page.evaluate(() => window.apfstarScene.state().fraction > 0), 'the playhead did not move');
   const fps = ((b.frames - a.frames) * 1000) / (b.time_ms - a.time_ms);
   const line = `viewer frame rate, 10,000 waypoints, headless chromium, 1280x800 window: ${fps.toFixed(1)} frames/s ` +
     `(renderer ${b.renderer}; antialias ${b.antialias}; pixel ratio while playing ${b.pixel_ratio.toFixed(2)} of ${b.full_pixel_ratio}); ` +
     `page ${(size / 1024).toFixed(0)} KiB; machine load average ${loadavg()[0].toFixed(1)} on ${cpus().length} cores`;
   console.log(line);
   writeFileSync(join(env.out, 'fps.txt'), line + '\n');
-  assert.ok(b.frames > a.frames, 'no frame drawn while playing');
   assert.deepEqual(errors, []);
   await page.close();
 });
