@@ -8,7 +8,7 @@ packages=(
   libeigen3-dev libyaml-cpp-dev nlohmann-json3-dev libcli11-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   libfcl-dev libompl-dev liburdfdom-dev libtinyxml-dev
-  librsvg2-bin
+  librsvg2-bin clang-tidy
 )
 if [ "${APFSTAR_BROWSER:-1}" = "1" ]; then
   packages+=(chromium nodejs npm)

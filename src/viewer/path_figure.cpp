@@ -144,8 +144,10 @@ std::string render_joint_angles_svg(const Robot& robot, const std::vector<ViewPa
   o << "<rect width=\"100%\" height=\"100%\" fill=\"white\"/>\n";
   o << "<text x=\"" << width / 2 << "\" y=\"24\" text-anchor=\"middle\" font-size=\"16\">" << io::xml_escape(title) << "</text>\n";
   for (int j = 0; j < kDof; ++j) {
-    const double x0 = kLeft + (j % 2) * (kW + kGapX);
-    const double y0 = kTop + (j / 2) * (kH + kGapY);
+    const int column = j % 2;  // two panels a row
+    const int row = j / 2;
+    const double x0 = kLeft + column * (kW + kGapX);
+    const double y0 = kTop + row * (kH + kGapY);
     double lo = 1e300, hi = -1e300;
     for (const ViewPath& p : paths) {
       for (const Joints& q : p.path) {
