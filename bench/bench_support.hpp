@@ -13,8 +13,8 @@ namespace apfstar::bench {
 /// APFSTAR_SOURCE_DIR literal: g++ 12 reports a false -Warray-bounds on the latter when the
 /// clone's path is longer than 15 characters.
 inline const Problem& paper_experiment2() {
-  static const Problem p = resolve_problem(load_scenario(
-      (std::filesystem::path(APFSTAR_SOURCE_DIR) / "scenarios" / "paper-experiment-2.yaml").string()));
+  static const Problem p = resolve_problem(
+      load_scenario((std::filesystem::path(APFSTAR_SOURCE_DIR) / "scenarios" / "paper-experiment-2.yaml").string()));
   return p;
 }
 

@@ -90,8 +90,10 @@ void BM_PairLoop(benchmark::State& state) {
     model.for_each_pair<kPath>(
         gs[k++ & 255], [&](const PairIndex&) { return best; },
         [&](const PairIndex&, double d) {
-          if (tightening) best = std::min(best, d);
-          else if (d < best) sum += d;
+          if (tightening)
+            best = std::min(best, d);
+          else if (d < best)
+            sum += d;
         });
     benchmark::DoNotOptimize(best + sum);
   }
@@ -192,8 +194,10 @@ int main(int argc, char** argv) {
   RatioReporter reporter;
   benchmark::RunSpecifiedBenchmarks(&reporter);
   const double shared = g_ns["BM_FkAndPlacement"];
-  std::printf("\nfull check of one configuration (CPU ns): n, ours, FCL, FCL/ours, and the same ratio\n"
-              "without the FK and placement both sides share (%.1f ns)\n", shared);
+  std::printf(
+      "\nfull check of one configuration (CPU ns): n, ours, FCL, FCL/ours, and the same ratio\n"
+      "without the FK and placement both sides share (%.1f ns)\n",
+      shared);
   for (int n : {2, 8, 32, 128}) {
     const double ours = g_ns["BM_OurFullCheck/" + std::to_string(n)];
     const double fcl = g_ns["BM_FclFullCheck/" + std::to_string(n)];
@@ -203,8 +207,9 @@ int main(int argc, char** argv) {
       std::printf("\n");
     }
   }
-  std::printf("\nlink-obstacle pass among spheres crowding the arm (CPU ns): n, limit, vectorized,\n"
-              "pair by pair with the bounding-sphere test, and pair by pair / vectorized\n");
+  std::printf(
+      "\nlink-obstacle pass among spheres crowding the arm (CPU ns): n, limit, vectorized,\n"
+      "pair by pair with the bounding-sphere test, and pair by pair / vectorized\n");
   for (int limit = 0; limit < 2; ++limit) {
     for (int n : {32, 128}) {
       char wide_name[64], pairwise_name[64];
@@ -213,8 +218,8 @@ int main(int argc, char** argv) {
       const double wide = g_ns[wide_name];
       const double pairwise = g_ns[pairwise_name];
       if (wide > 0 && pairwise > 0) {
-        std::printf("  %4d  %-16s  %8.1f  %8.1f  %5.2fx\n", n, limit ? "tightening" : "fixed 0.3 m", wide,
-                    pairwise, pairwise / wide);
+        std::printf("  %4d  %-16s  %8.1f  %8.1f  %5.2fx\n", n, limit ? "tightening" : "fixed 0.3 m", wide, pairwise,
+                    pairwise / wide);
       }
     }
   }

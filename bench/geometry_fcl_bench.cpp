@@ -34,8 +34,6 @@ using apfstar::fcl_shapes::translation;
 
 constexpr std::size_t kPairs = 1024;
 
-
-
 struct Pairs {
   // Ours.
   std::vector<Capsule> links, others;
@@ -66,10 +64,8 @@ Pairs make_pairs() {
     Capsule link = capsule();
     Capsule other = capsule();
     Sphere sphere{point(), rad(rng)};
-    const double axis_cc =
-        apfstar::capsule_capsule_distance_m({link.a_m, link.b_m, 0.0}, {other.a_m, other.b_m, 0.0});
-    const double axis_cs =
-        apfstar::capsule_sphere_distance_m({link.a_m, link.b_m, 0.0}, Sphere{sphere.center_m, 0.0});
+    const double axis_cc = apfstar::capsule_capsule_distance_m({link.a_m, link.b_m, 0.0}, {other.a_m, other.b_m, 0.0});
+    const double axis_cs = apfstar::capsule_sphere_distance_m({link.a_m, link.b_m, 0.0}, Sphere{sphere.center_m, 0.0});
     if (axis_cc < 1e-3 || axis_cs < 1e-3) continue;
     const double limit = 0.9 * std::min(axis_cc, axis_cs);
     if (link.radius_m + other.radius_m > limit || link.radius_m + sphere.radius_m > limit) {
@@ -81,10 +77,8 @@ Pairs make_pairs() {
     p.links.push_back(link);
     p.others.push_back(other);
     p.spheres.push_back(sphere);
-    p.f_links.push_back(
-        std::make_unique<fcl::Capsuled>(link.radius_m, (link.b_m - link.a_m).norm()));
-    p.f_others.push_back(
-        std::make_unique<fcl::Capsuled>(other.radius_m, (other.b_m - other.a_m).norm()));
+    p.f_links.push_back(std::make_unique<fcl::Capsuled>(link.radius_m, (link.b_m - link.a_m).norm()));
+    p.f_others.push_back(std::make_unique<fcl::Capsuled>(other.radius_m, (other.b_m - other.a_m).norm()));
     p.f_spheres.push_back(std::make_unique<fcl::Sphered>(sphere.radius_m));
     p.tf_links.push_back(capsule_transform(link));
     p.tf_others.push_back(capsule_transform(other));
@@ -99,12 +93,10 @@ const Pairs& pairs() {
 }
 
 void set_counters(benchmark::State& state) {
-  state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations()) *
-                          static_cast<std::int64_t>(kPairs));
+  state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations()) * static_cast<std::int64_t>(kPairs));
   // Seconds per query (shown with an SI prefix, e.g. "4.1ns").
   state.counters["per_query"] = benchmark::Counter(
-      static_cast<double>(kPairs),
-      benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
+      static_cast<double>(kPairs), benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
 }
 
 // --- capsule-sphere ---
@@ -136,9 +128,8 @@ void BM_CapsuleSphere_FclDistance(benchmark::State& state) {
   for (auto _ : state) {
     for (std::size_t i = 0; i < kPairs; ++i) {
       fcl::DistanceResultd result;
-      benchmark::DoNotOptimize(fcl::distance(p.f_links[i].get(), p.tf_links[i],
-                                             p.f_spheres[i].get(), p.tf_spheres[i], request,
-                                             result));
+      benchmark::DoNotOptimize(
+          fcl::distance(p.f_links[i].get(), p.tf_links[i], p.f_spheres[i].get(), p.tf_spheres[i], request, result));
     }
   }
   set_counters(state);
@@ -149,8 +140,8 @@ void BM_CapsuleSphere_FclKernel(benchmark::State& state) {
   for (auto _ : state) {
     for (std::size_t i = 0; i < kPairs; ++i) {
       double d = 0.0;
-      fcl::detail::sphereCapsuleDistance<double>(*p.f_spheres[i], p.tf_spheres[i], *p.f_links[i],
-                                                 p.tf_links[i], &d, nullptr, nullptr);
+      fcl::detail::sphereCapsuleDistance<double>(*p.f_spheres[i], p.tf_spheres[i], *p.f_links[i], p.tf_links[i], &d,
+                                                 nullptr, nullptr);
       benchmark::DoNotOptimize(d);
     }
   }
@@ -186,8 +177,8 @@ void BM_CapsuleCapsule_FclDistance(benchmark::State& state) {
   for (auto _ : state) {
     for (std::size_t i = 0; i < kPairs; ++i) {
       fcl::DistanceResultd result;
-      benchmark::DoNotOptimize(fcl::distance(p.f_links[i].get(), p.tf_links[i], p.f_others[i].get(),
-                                             p.tf_others[i], request, result));
+      benchmark::DoNotOptimize(
+          fcl::distance(p.f_links[i].get(), p.tf_links[i], p.f_others[i].get(), p.tf_others[i], request, result));
     }
   }
   set_counters(state);
@@ -200,8 +191,8 @@ void BM_CapsuleCapsule_FclKernel(benchmark::State& state) {
       double d = 0.0;
       Vec3 w1;
       Vec3 w2;
-      fcl::detail::capsuleCapsuleDistance<double>(*p.f_links[i], p.tf_links[i], *p.f_others[i],
-                                                  p.tf_others[i], &d, &w1, &w2);
+      fcl::detail::capsuleCapsuleDistance<double>(*p.f_links[i], p.tf_links[i], *p.f_others[i], p.tf_others[i], &d, &w1,
+                                                  &w2);
       benchmark::DoNotOptimize(d);
     }
   }
@@ -240,9 +231,8 @@ class RatioReporter : public benchmark::ConsoleReporter {
       std::printf(
           "  %-15s ours %6.2f ns | ours+points %6.2f ns | FCL kernel %6.2f ns (x%.1f) | "
           "fcl::distance %7.2f ns (x%.1f)\n",
-          pair, ours, get(base + "OursWithPoints"), get(base + "FclKernel"),
-          get(base + "FclKernel") / ours, get(base + "FclDistance"),
-          get(base + "FclDistance") / ours);
+          pair, ours, get(base + "OursWithPoints"), get(base + "FclKernel"), get(base + "FclKernel") / ours,
+          get(base + "FclDistance"), get(base + "FclDistance") / ours);
     }
   }
 

@@ -7,9 +7,9 @@
 #include <cmath>
 #include <cstdio>
 #include <map>
-#include <utility>
 #include <random>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "apfstar/kinematics/forward.hpp"
@@ -34,8 +34,7 @@ const std::vector<Joints>& configurations() {
     std::vector<Joints> out(kInputs);
     for (Joints& q : out) {
       for (int i = 0; i < kDof; ++i) {
-        std::uniform_real_distribution<double> u(robot().joints[i].min_rad,
-                                                 robot().joints[i].max_rad);
+        std::uniform_real_distribution<double> u(robot().joints[i].min_rad, robot().joints[i].max_rad);
         q[i] = u(rng);
       }
     }
@@ -96,9 +95,9 @@ void BM_FlangePositionsBatch(benchmark::State& state) {
     benchmark::ClobberMemory();
   }
   // Per configuration: seconds per item.
-  state.counters["per_config"] = benchmark::Counter(
-      static_cast<double>(state.iterations()) * static_cast<double>(qs.size()),
-      benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+  state.counters["per_config"] =
+      benchmark::Counter(static_cast<double>(state.iterations()) * static_cast<double>(qs.size()),
+                         benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
 }
 BENCHMARK(BM_FlangePositionsBatch);
 
@@ -130,8 +129,7 @@ void BM_ClosedFormIkSolve(benchmark::State& state) {
     solutions += set.count;
     k = (k + 1) % kInputs;
   }
-  state.counters["solutions_per_pose"] =
-      static_cast<double>(solutions) / static_cast<double>(state.iterations());
+  state.counters["solutions_per_pose"] = static_cast<double>(solutions) / static_cast<double>(state.iterations());
 }
 BENCHMARK(BM_ClosedFormIkSolve);
 
@@ -167,8 +165,7 @@ BENCHMARK(BM_SolvePosition)->Arg(0)->Arg(1)->Unit(benchmark::kMicrosecond);
 
 /// The paper's Table 3 goals from home: the case the planner hits.
 void BM_SolvePositionTable3(benchmark::State& state) {
-  const Vec3 goals[] = {Vec3(0, 0.346, 0.46), Vec3(0.09, -0.335, 0.297),
-                        Vec3(0.09, 0.335, 0.297)};
+  const Vec3 goals[] = {Vec3(0, 0.346, 0.46), Vec3(0.09, -0.335, 0.297), Vec3(0.09, 0.335, 0.297)};
   std::size_t k = 0;
   for (auto _ : state) {
     auto s = solve_position(robot(), goals[k], Joints::Zero());
@@ -222,19 +219,22 @@ int main(int argc, char** argv) {
   benchmark::RunSpecifiedBenchmarks(&reporter);
   const auto ours = reporter.seconds.find("BM_FkFrames");
   const auto naive = reporter.seconds.find("BM_FkNaiveEigen4x4");
-  if (ours != reporter.seconds.end() && naive != reporter.seconds.end() &&
-      ours->second.second > 0 && ours->second.first > 0) {
+  if (ours != reporter.seconds.end() && naive != reporter.seconds.end() && ours->second.second > 0 &&
+      ours->second.first > 0) {
     const auto [ours_real, ours_cpu] = ours->second;
     const auto [naive_real, naive_cpu] = naive->second;
-    std::printf("forward kinematics, all 7 frames: ours %.1f ns CPU (%.1f real), naive Eigen 4x4 "
-                "+ std::sin/cos %.1f ns CPU (%.1f real); ratio naive/ours = %.2f CPU, %.2f real\n",
-                ours_cpu * 1e9, ours_real * 1e9, naive_cpu * 1e9, naive_real * 1e9,
-                naive_cpu / ours_cpu, naive_real / ours_real);
+    std::printf(
+        "forward kinematics, all 7 frames: ours %.1f ns CPU (%.1f real), naive Eigen 4x4 "
+        "+ std::sin/cos %.1f ns CPU (%.1f real); ratio naive/ours = %.2f CPU, %.2f real\n",
+        ours_cpu * 1e9, ours_real * 1e9, naive_cpu * 1e9, naive_real * 1e9, naive_cpu / ours_cpu,
+        naive_real / ours_real);
     const auto batch = reporter.seconds.find("BM_FlangePositionsBatch");
     if (batch != reporter.seconds.end() && batch->second.second > 0) {
       const double per_config_cpu = batch->second.second / static_cast<double>(kInputs);
-      std::printf("batch flange positions: %.1f ns CPU per configuration; ratio one-by-one/batch = "
-                  "%.2f CPU\n", per_config_cpu * 1e9, ours_cpu / per_config_cpu);
+      std::printf(
+          "batch flange positions: %.1f ns CPU per configuration; ratio one-by-one/batch = "
+          "%.2f CPU\n",
+          per_config_cpu * 1e9, ours_cpu / per_config_cpu);
     }
   }
   benchmark::Shutdown();

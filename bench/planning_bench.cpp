@@ -41,8 +41,7 @@ const std::vector<Joints>& near_configurations() {
     while (out.size() < 256) {
       Joints q;
       for (int i = 0; i < kDof; ++i) {
-        q[i] = robot.joints[i].min_rad + (robot.joints[i].max_rad - robot.joints[i].min_rad) *
-                                             unit_uniform(rng());
+        q[i] = robot.joints[i].min_rad + (robot.joints[i].max_rad - robot.joints[i].min_rad) * unit_uniform(rng());
       }
       const double c = model.clearance_m(q);
       if (c > 0.01 && c < 0.15) out.push_back(q);

@@ -40,8 +40,8 @@ const Experiment2& experiment2() {
     no_smoothing.shortening.smoothing_deviation_deg = 0.0;
     x.shortened = shorten_path(*x.problem.model, x.raw, x.raw_metrics, no_smoothing).path;
     x.final_path = shorten_path(*x.problem.model, x.raw, x.raw_metrics, x.problem.settings).path;
-    x.timing.motion.margin_m =
-        clearance_to_keep_m(x.raw_metrics.min_clearance_m, x.problem.settings.shortening, x.problem.settings.clearance_margin_m);
+    x.timing.motion.margin_m = clearance_to_keep_m(x.raw_metrics.min_clearance_m, x.problem.settings.shortening,
+                                                   x.problem.settings.clearance_margin_m);
     return x;
   }();
   return e;
@@ -50,10 +50,8 @@ const Experiment2& experiment2() {
 void BM_ShortenAndTimeExperiment2(benchmark::State& state) {
   const Experiment2& e = experiment2();
   for (auto _ : state) {
-    const ShortenedPath s =
-        shorten_path(*e.problem.model, e.raw, e.raw_metrics, e.problem.settings);
-    benchmark::DoNotOptimize(
-        plan_trajectory(*e.problem.model, s.path, e.timing).trajectory.duration_s());
+    const ShortenedPath s = shorten_path(*e.problem.model, e.raw, e.raw_metrics, e.problem.settings);
+    benchmark::DoNotOptimize(plan_trajectory(*e.problem.model, s.path, e.timing).trajectory.duration_s());
   }
   state.counters["raw_waypoints"] = static_cast<double>(e.raw.size());
   state.counters["final_waypoints"] = static_cast<double>(e.final_path.size());
@@ -66,8 +64,7 @@ void BM_ShortcutExperiment2(benchmark::State& state) {
   s.random_attempts = static_cast<int>(e.problem.settings.shortening.shortcut_attempts);
   s.seed = e.problem.settings.seed;
   s.motion.margin_m = e.timing.motion.margin_m;
-  for (auto _ : state)
-    benchmark::DoNotOptimize(shortcut_path(*e.problem.model, e.raw, s).path.size());
+  for (auto _ : state) benchmark::DoNotOptimize(shortcut_path(*e.problem.model, e.raw, s).path.size());
 }
 BENCHMARK(BM_ShortcutExperiment2)->Unit(benchmark::kMicrosecond);
 
@@ -76,16 +73,14 @@ void BM_SmoothExperiment2(benchmark::State& state) {
   SmoothingSettings s;
   s.deviation_rad = deg_to_rad(e.problem.settings.shortening.smoothing_deviation_deg);
   s.motion.margin_m = e.timing.motion.margin_m;
-  for (auto _ : state)
-    benchmark::DoNotOptimize(smooth_path(*e.problem.model, e.shortened, s).path.size());
+  for (auto _ : state) benchmark::DoNotOptimize(smooth_path(*e.problem.model, e.shortened, s).path.size());
 }
 BENCHMARK(BM_SmoothExperiment2)->Unit(benchmark::kMicrosecond);
 
 void BM_TimeFinalPathExperiment2(benchmark::State& state) {
   const Experiment2& e = experiment2();
   for (auto _ : state) {
-    benchmark::DoNotOptimize(
-        plan_trajectory(*e.problem.model, e.final_path, e.timing).trajectory.duration_s());
+    benchmark::DoNotOptimize(plan_trajectory(*e.problem.model, e.final_path, e.timing).trajectory.duration_s());
   }
 }
 BENCHMARK(BM_TimeFinalPathExperiment2)->Unit(benchmark::kMicrosecond);
@@ -93,8 +88,7 @@ BENCHMARK(BM_TimeFinalPathExperiment2)->Unit(benchmark::kMicrosecond);
 void BM_TimeRawPathExperiment2(benchmark::State& state) {
   const Experiment2& e = experiment2();
   for (auto _ : state) {
-    benchmark::DoNotOptimize(
-        plan_trajectory(*e.problem.model, e.raw, e.timing).trajectory.duration_s());
+    benchmark::DoNotOptimize(plan_trajectory(*e.problem.model, e.raw, e.timing).trajectory.duration_s());
   }
 }
 BENCHMARK(BM_TimeRawPathExperiment2)->Unit(benchmark::kMicrosecond);

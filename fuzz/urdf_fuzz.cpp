@@ -18,8 +18,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   std::optional<std::string> yaml;
   if (split != std::string::npos) yaml = text.substr(split + 1);
   try {
-    const apfstar::Robot r =
-        apfstar::parse_urdf_text(xml, "fuzz.urdf", yaml, "fuzz.collision.yaml");
+    const apfstar::Robot r = apfstar::parse_urdf_text(xml, "fuzz.urdf", yaml, "fuzz.collision.yaml");
     const apfstar::CollisionModel model(r, {{apfstar::Vec3(0.5, 0, 0.5), 0.1}});
     const apfstar::Joints q = 0.5 * (r.lower_limits() + r.upper_limits());
     (void)model.clearance_m(q);

@@ -20,10 +20,10 @@ namespace fs = std::filesystem;
 /// the order of the layers, so the graph has no cycle.
 const std::map<std::string, std::string>& layer_of_folder() {
   static const std::map<std::string, std::string> m = {
-      {"core", "core"},           {"robot", "core"},       {"kinematics", "core"}, {"geometry", "core"},
-      {"collision", "core"},      {"planning", "core"},    {"trajectory", "core"}, {"baselines", "ompl"},
-      {"registry", "registry"},   {"pipeline", "pipeline"},  {"scenes", "scenes"},    {"io", "io"},           {"viewer", "viewer"},
-      {"bench", "bench"}};
+      {"core", "core"},         {"robot", "core"},        {"kinematics", "core"}, {"geometry", "core"},
+      {"collision", "core"},    {"planning", "core"},     {"trajectory", "core"}, {"baselines", "ompl"},
+      {"registry", "registry"}, {"pipeline", "pipeline"}, {"scenes", "scenes"},   {"io", "io"},
+      {"viewer", "viewer"},     {"bench", "bench"}};
   return m;
 }
 

@@ -1,6 +1,8 @@
 // apfstar bench: planners side by side on a folder of scenarios or a generated set
 // (bench_runner.hpp); prints the tables and targets, writes DIR/bench.{md,csv,json} and
 // DIR/bench-runs.csv.
+#include <unistd.h>
+
 #include <algorithm>
 #include <cstdio>
 #include <fstream>
@@ -8,7 +10,6 @@
 #include <memory>
 #include <sstream>
 #include <thread>
-#include <unistd.h>
 
 #include "apfstar/bench/bench_runner.hpp"
 #include "apfstar/bench/bench_writers.hpp"
@@ -83,8 +84,9 @@ void print_progress(const BenchProgress& p) {
   std::string bar(static_cast<std::size_t>(filled), '#');
   bar.resize(kWidth, '.');
   if (p.run && p.run->certification_failure) {
-    std::fprintf(stderr, "\nbench: CERTIFICATION FAILURE: %s on %s (repeat %d) reported success, but %s; counted as a failure\n",
-                 p.run->planner.c_str(), p.scene->name.c_str(), p.run->repeat, p.run->failure_reason.c_str());
+    std::fprintf(
+        stderr, "\nbench: CERTIFICATION FAILURE: %s on %s (repeat %d) reported success, but %s; counted as a failure\n",
+        p.run->planner.c_str(), p.scene->name.c_str(), p.run->repeat, p.run->failure_reason.c_str());
   }
   const int percent = p.total ? 100 * p.done / p.total : 100;
   if (!tty) {
@@ -172,22 +174,24 @@ int run(const Options& o) {
 void add_bench(CLI::App& app, Action& action) {
   auto o = std::make_shared<Options>();
   CLI::App* sub = app.add_subcommand(
-      "bench", "Planners side by side on a folder of scenarios, or on generated scenes of every kind: per-kind "
-               "success, times, path lengths, clearance, target error, the targets; writes DIR/bench.md, "
-               "DIR/bench.csv, DIR/bench-runs.csv, DIR/bench.json (exit 1 if a success failed re-certification)");
+      "bench",
+      "Planners side by side on a folder of scenarios, or on generated scenes of every kind: per-kind "
+      "success, times, path lengths, clearance, target error, the targets; writes DIR/bench.md, "
+      "DIR/bench.csv, DIR/bench-runs.csv, DIR/bench.json (exit 1 if a success failed re-certification)");
   sub->add_option("scenario_dir", o->scenario_dir, "Folder of scenario files (default: generated scenes)")
       ->check(path_given());
   o->count_option = sub->add_option("--count", o->count, "Generated scenes per kind")->capture_default_str();
-  o->seed_option = sub->add_option("--seed", o->seed, "Seed of the generated scenes")
-                        ->capture_default_str()
-                        ->check(whole_seed());
+  o->seed_option =
+      sub->add_option("--seed", o->seed, "Seed of the generated scenes")->capture_default_str()->check(whole_seed());
   o->kind_option = sub->add_option("--kind", o->kind, "Generated kind, or all")->capture_default_str();
   std::string names;
   for (const std::string& n : default_bench_planners()) names += (names.empty() ? "" : ",") + n;
-  sub->add_option("--planners", o->planners, "Comma-separated planners (default " + names + "; also prm, rrt-star, bit-star)");
+  sub->add_option("--planners", o->planners,
+                  "Comma-separated planners (default " + names + "; also prm, rrt-star, bit-star)");
   sub->add_option("--out", o->out, "Output folder")->capture_default_str()->check(path_given());
   sub->add_option("--repeats", o->repeats, "Runs of each planner on each scene (for timing)")->capture_default_str();
-  o->time_option = sub->add_option("--time-limit-s", o->time_limit_s, "Time budget of every run (default: each scene's, 10 s)");
+  o->time_option =
+      sub->add_option("--time-limit-s", o->time_limit_s, "Time budget of every run (default: each scene's, 10 s)");
   sub->add_option("--set", o->settings, "KEY=VALUE planner setting for every run (repeatable)");
   sub->add_flag("--quiet", o->quiet, "No progress bar on stderr");
   sub->add_flag("--raw", o->raw,

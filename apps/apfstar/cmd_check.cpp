@@ -1,8 +1,8 @@
 // apfstar check: one configuration's clearance, or a whole path certified segment by segment.
 #include <iostream>
 #include <memory>
-#include <optional>
 #include <nlohmann/json.hpp>
+#include <optional>
 
 #include "apfstar/collision/motion_check.hpp"
 #include "apfstar/core/error.hpp"
@@ -25,7 +25,9 @@ struct Options {
 
 nlohmann::json pair_json(const CollisionModel& model, const ClosestPair& p) {
   nlohmann::json j;
-  j["kind"] = p.kind == ClosestPair::Kind::kObstacle ? "obstacle" : p.kind == ClosestPair::Kind::kSelf ? "self" : "none";
+  j["kind"] = p.kind == ClosestPair::Kind::kObstacle ? "obstacle"
+              : p.kind == ClosestPair::Kind::kSelf   ? "self"
+                                                     : "none";
   j["description"] = model.describe(p);
   if (p.kind != ClosestPair::Kind::kNone) {
     j["link"] = model.capsules()[p.capsule].link.name;
@@ -96,10 +98,9 @@ int run(const Options& o) {
     std::cout << "collision-free: " << path.size() << " waypoints, every segment certified; min clearance "
               << c.min_clearance_m << " m\n";
   } else {
-    std::cout << "collision: segment " << c.first_colliding_segment << " (waypoints "
-              << c.first_colliding_segment << " to " << c.first_colliding_segment + 1 << ") at "
-              << c.first_failure.stop_t * 100 << "% of its length: "
-              << model.describe(c.first_failure.stop_pair) << "\n";
+    std::cout << "collision: segment " << c.first_colliding_segment << " (waypoints " << c.first_colliding_segment
+              << " to " << c.first_colliding_segment + 1 << ") at " << c.first_failure.stop_t * 100
+              << "% of its length: " << model.describe(c.first_failure.stop_pair) << "\n";
   }
   return c.collision_free ? kExitDone : kExitNoPath;
 }
@@ -108,16 +109,15 @@ int run(const Options& o) {
 
 void add_check(CLI::App& app, Action& action) {
   auto o = std::make_shared<Options>();
-  CLI::App* sub = app.add_subcommand(
-      "check", "Collision check of one configuration, or certify every segment of a path "
-               "(exit 0 free, 1 collision, 2 bad input)");
+  CLI::App* sub = app.add_subcommand("check",
+                                     "Collision check of one configuration, or certify every segment of a path "
+                                     "(exit 0 free, 1 collision, 2 bad input)");
   sub->add_option("scenario", o->scenario,
                   "Scenario file (its robot, obstacles and tool are used), or a report.json (the scenario it carries)")
       ->required()
       ->check(path_given());
   sub->add_option("--joints-deg", o->joints_deg, "One configuration A,B,C,D,E,F in degrees");
-  sub->add_option("--path", o->path, "A path.csv or report.json to certify segment by segment")
-      ->check(path_given());
+  sub->add_option("--path", o->path, "A path.csv or report.json to certify segment by segment")->check(path_given());
   sub->add_flag("--json", o->json,
                 "Print JSON: collision, clearance_m, closest_pair; or collision_free, "
                 "min_clearance_m, first_colliding_segment");

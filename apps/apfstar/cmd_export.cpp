@@ -32,15 +32,12 @@ struct Options {
 int run(const Options& o) {
   const auto format = parse_export_format(o.format);
   if (!format) {
-    throw InputError("--format: unknown format '" + o.format +
-                     "' (formats: rapid, trajectory-csv, trajectory-json)");
+    throw InputError("--format: unknown format '" + o.format + "' (formats: rapid, trajectory-csv, trajectory-json)");
   }
   if (o.zone != "auto" && o.zone != "fine") {
     bool known = false;
     for (const RapidZone& z : rapid_zones()) known = known || o.zone == z.name;
-    if (!known)
-      throw InputError("--zone: unknown zone '" + o.zone +
-                       "' (auto, fine, z0, z1, z5, z10, ..., z200)");
+    if (!known) throw InputError("--zone: unknown zone '" + o.zone + "' (auto, fine, z0, z1, z5, z10, ..., z200)");
   }
   // The output location is checked before the work (nothing written on bad input).
   const std::string out =
@@ -77,9 +74,8 @@ int run(const Options& o) {
     return kExitDone;
   }
   write_file_atomically(out, text);
-  std::cout << "wrote " << out << " (" << to_string(*format) << "; trajectory "
-            << source.trajectory.duration_s() << " s at speed " << source.timing.speed_scale
-            << ")\n";
+  std::cout << "wrote " << out << " (" << to_string(*format) << "; trajectory " << source.trajectory.duration_s()
+            << " s at speed " << source.timing.speed_scale << ")\n";
   return kExitDone;
 }
 
@@ -87,10 +83,10 @@ int run(const Options& o) {
 
 void add_export(CLI::App& app, Action& action) {
   auto o = std::make_shared<Options>();
-  CLI::App* sub = app.add_subcommand(
-      "export",
-      "A plan's report.json as an ABB RAPID module (rapid), or its timed trajectory as CSV "
-      "(trajectory-csv) or ROS JointTrajectory JSON (trajectory-json); docs/trajectories.md");
+  CLI::App* sub =
+      app.add_subcommand("export",
+                         "A plan's report.json as an ABB RAPID module (rapid), or its timed trajectory as CSV "
+                         "(trajectory-csv) or ROS JointTrajectory JSON (trajectory-json); docs/trajectories.md");
   sub->add_option("report", o->report, "report.json written by apfstar plan")->required()->check(path_given());
   sub->add_option("--format", o->format, "rapid, trajectory-csv or trajectory-json")->required();
   sub->add_option("--out", o->out,
@@ -98,15 +94,13 @@ void add_export(CLI::App& app, Action& action) {
                   "trajectory.json beside the "
                   "report)")
       ->check(path_given());
-  sub->add_option(
-      "--scenario", o->scenario,
-      "The scenario the report was planned in (default: the one embedded in the report)")
+  sub->add_option("--scenario", o->scenario,
+                  "The scenario the report was planned in (default: the one embedded in the report)")
       ->check(path_given());
   sub->add_option("--speed", o->speed, "Speed scale in (0, 1] (default: the report's)");
   sub->add_option("--rate-hz", o->rate_hz, "Trajectory samples per second (default: the report's)");
-  sub->add_option(
-         "--zone", o->zone,
-         "rapid: zone data of the fly-by targets: auto, fine (stop at every target) or z0..z200")
+  sub->add_option("--zone", o->zone,
+                  "rapid: zone data of the fly-by targets: auto, fine (stop at every target) or z0..z200")
       ->capture_default_str();
   sub->callback([o, &action] { action = [o] { return run(*o); }; });
 }

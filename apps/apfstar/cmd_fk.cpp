@@ -41,8 +41,8 @@ void add_fk(CLI::App& app, Action& action) {
         std::cout << out.dump(2) << "\n";
       } else {
         std::cout << "flange position (m): " << format_vec(flange.origin_m) << "\n"
-                  << "flange quaternion (w,x,y,z): " << quat.w() << " " << quat.x() << " "
-                  << quat.y() << " " << quat.z() << "\n";
+                  << "flange quaternion (w,x,y,z): " << quat.w() << " " << quat.x() << " " << quat.y() << " "
+                  << quat.z() << "\n";
         for (int i = 0; i <= kDof; ++i) {
           std::cout << "frame " << i << " origin (m): " << format_vec(f[i].origin_m) << "\n";
         }

@@ -22,8 +22,8 @@ void add_ik(CLI::App& app, Action& action) {
     bool json = false;
   };
   auto o = std::make_shared<Options>();
-  CLI::App* sub = app.add_subcommand(
-      "ik", "Inverse kinematics: every solution within the limits, the preferred one first");
+  CLI::App* sub =
+      app.add_subcommand("ik", "Inverse kinematics: every solution within the limits, the preferred one first");
   sub->add_option("--position", o->position, "Flange position X,Y,Z in metres")->required();
   sub->add_option("--quaternion", o->quaternion,
                   "Flange orientation W,X,Y,Z (optional; without it the reference's orientation "
@@ -49,7 +49,8 @@ void add_ik(CLI::App& app, Action& action) {
         if (std::fabs(quat.norm() - 1.0) > 1e-6) {  // as a scenario's orientation: never normalised silently
           std::ostringstream m;
           m.precision(9);
-          m << "--quaternion: the quaternion has length " << quat.norm() << ", not 1: give a unit quaternion (within 1e-6)";
+          m << "--quaternion: the quaternion has length " << quat.norm()
+            << ", not 1: give a unit quaternion (within 1e-6)";
           throw InputError(m.str());
         }
         quat.normalize();

@@ -10,12 +10,12 @@
 #include "apfstar/core/error.hpp"
 #include "apfstar/io/atomic_file.hpp"
 #include "apfstar/io/report_file.hpp"
-#include "apfstar/viewer/path_figure.hpp"
 #include "apfstar/io/scenario_file.hpp"
 #include "apfstar/io/scenario_problem.hpp"
-#include "apfstar/viewer/view_page.hpp"
 #include "apfstar/planning/planner.hpp"
 #include "apfstar/registry/planners.hpp"
+#include "apfstar/viewer/path_figure.hpp"
+#include "apfstar/viewer/view_page.hpp"
 #include "cli.hpp"
 
 namespace apfstar::cli {
@@ -70,7 +70,8 @@ void write_run(const Run& r, const std::string& dir) {
   write_file_atomically(dir + "/report.json", report.dump(2) + "\n");
   write_file_atomically(dir + "/path.csv", path_csv(r.result.path));
   if (view_page_available()) {
-    write_file_atomically(dir + "/view.html", render_view_html(r.spec, {view_path_from_report(report, dir + "/report.json")}));
+    write_file_atomically(dir + "/view.html",
+                          render_view_html(r.spec, {view_path_from_report(report, dir + "/report.json")}));
   }
 }
 
@@ -91,8 +92,9 @@ std::vector<std::string> write_figures(const Run& e1, const Run& e2a, const Run&
   if (view_page_available()) {
     ViewOptions vo;
     vo.title = "Experiment II: classical APF beside modified APF + A* (Figs. 8 and 9)";
-    write_file_atomically(out + "/experiment-2-view.html",
-                          render_view_html(e2h.spec, {view_path(e2a, "classical APF"), view_path(e2h, "modified APF + A*")}, vo));
+    write_file_atomically(
+        out + "/experiment-2-view.html",
+        render_view_html(e2h.spec, {view_path(e2a, "classical APF"), view_path(e2h, "modified APF + A*")}, vo));
     files.push_back(out + "/experiment-2-view.html");
   }
   return files;
@@ -159,8 +161,8 @@ int run(const Options& o) {
      << "| | Classical APF, Exp. I | Classical APF, Exp. II | Modified APF & A*, Exp. II |\n"
      << "| --- | --- | --- | --- |\n";
   auto length = [](const Run& r) { return cell("%.3f m", r.metrics.path_length_m); };
-  md << "| Path length | 1.363 m \\| " << length(e1) << " | - \\| " << length(e2a) << " | 1.346 m \\| "
-     << length(e2h) << " |\n";
+  md << "| Path length | 1.363 m \\| " << length(e1) << " | - \\| " << length(e2a) << " | 1.346 m \\| " << length(e2h)
+     << " |\n";
   md << "| Run time | 1.563 s \\| " << cell("%.6f s", e1.median_time_s) << " | - \\| "
      << cell("%.6f s", e2a.median_time_s) << " | 0.895 s \\| " << cell("%.6f s", e2h.median_time_s) << " |\n";
   md << "| Iterations | 356 \\| " << e1.result.iterations << " | 500 (max) \\| " << e2a.result.iterations
@@ -225,8 +227,8 @@ int run(const Options& o) {
   j["max_iterations"] = o.max_iterations;
   write_file_atomically(o.out + "/paper.md", md.str());
   write_file_atomically(o.out + "/paper.json", j.dump(2) + "\n");
-  std::cout << md.str() << "\nwrote " << o.out << "/paper.md, paper.json, one folder per run and "
-            << figures.size() << " figures (" << o.out << "/figures, " << o.out << "/experiment-2-view.html)\n";
+  std::cout << md.str() << "\nwrote " << o.out << "/paper.md, paper.json, one folder per run and " << figures.size()
+            << " figures (" << o.out << "/figures, " << o.out << "/experiment-2-view.html)\n";
   return kExitDone;
 }
 
@@ -234,9 +236,9 @@ int run(const Options& o) {
 
 void add_paper(CLI::App& app, Action& action) {
   auto o = std::make_shared<Options>();
-  CLI::App* sub = app.add_subcommand(
-      "paper", "Reproduce the paper's Tables 4 and 5 beside its numbers; writes DIR/paper.md, "
-               "DIR/paper.json and each run's report");
+  CLI::App* sub = app.add_subcommand("paper",
+                                     "Reproduce the paper's Tables 4 and 5 beside its numbers; writes DIR/paper.md, "
+                                     "DIR/paper.json and each run's report");
   sub->add_option("--out", o->out, "Output folder")->capture_default_str()->check(path_given());
   sub->add_option("--repeats", o->repeats, "Runs per experiment; the median time is reported")->capture_default_str();
   sub->add_option("--max-iterations", o->max_iterations, "Iteration budget (the paper's 500)")->capture_default_str();

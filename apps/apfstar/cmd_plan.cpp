@@ -11,9 +11,9 @@
 #include "apfstar/io/report_file.hpp"
 #include "apfstar/io/scenario_file.hpp"
 #include "apfstar/io/scenario_problem.hpp"
-#include "apfstar/viewer/view_page.hpp"
 #include "apfstar/pipeline/pipeline.hpp"
 #include "apfstar/registry/planners.hpp"
+#include "apfstar/viewer/view_page.hpp"
 #include "cli.hpp"
 
 namespace apfstar::cli {
@@ -120,10 +120,11 @@ int run(const Options& o) {
     std::printf("  path length %.4f m (end effector), %.4f rad (joints), %d waypoints%s\n", metrics.path_length_m,
                 metrics.joint_path_length_rad, metrics.waypoints, shortened ? " (shortened and smoothed)" : "");
     if (shortened) {
-      std::printf("  planner's raw path %.4f m, %.4f rad, %d waypoints; %d random and %d greedy shortcuts, %d corners "
-                  "smoothed (%d kept), clearance kept %.4f m\n",
-                  raw_metrics.path_length_m, raw_metrics.joint_path_length_rad, raw_metrics.waypoints,
-                  sh.random_shortcuts, sh.greedy_shortcuts, sh.smoothed_corners, sh.kept_corners, sh.clearance_kept_m);
+      std::printf(
+          "  planner's raw path %.4f m, %.4f rad, %d waypoints; %d random and %d greedy shortcuts, %d corners "
+          "smoothed (%d kept), clearance kept %.4f m\n",
+          raw_metrics.path_length_m, raw_metrics.joint_path_length_rad, raw_metrics.waypoints, sh.random_shortcuts,
+          sh.greedy_shortcuts, sh.smoothed_corners, sh.kept_corners, sh.clearance_kept_m);
     } else {
       std::printf("  the planner's path as found (%s)\n", o.raw ? "--raw" : "not shortened: the goal was not reached");
     }
@@ -131,10 +132,11 @@ int run(const Options& o) {
                 metrics.min_clearance_m, metrics.collision_free ? "yes (certified)" : "NO");
     if (timed) {
       const nlohmann::json& t = report["trajectory"];
-      std::printf("  trajectory %.3f s at speed %g (%d samples at %g Hz; %d corners blended within %.3g deg, %d "
-                  "stops)\n",
-                  timed->trajectory.duration_s(), timing.speed_scale, t["samples"].get<int>(), timing.sample_rate_hz,
-                  timed->blended_corners, t["max_blend_deviation_deg"].get<double>(), timed->stopped_corners);
+      std::printf(
+          "  trajectory %.3f s at speed %g (%d samples at %g Hz; %d corners blended within %.3g deg, %d "
+          "stops)\n",
+          timed->trajectory.duration_s(), timing.speed_scale, t["samples"].get<int>(), timing.sample_rate_hz,
+          timed->blended_corners, t["max_blend_deviation_deg"].get<double>(), timed->stopped_corners);
     }
     std::printf("  iterations %lld, local minima %d, planning time %.3f ms\n",
                 static_cast<long long>(result.planner.iterations), result.planner.local_minima,
@@ -152,8 +154,9 @@ int run(const Options& o) {
 void add_plan(CLI::App& app, Action& action) {
   auto o = std::make_shared<Options>();
   CLI::App* sub = app.add_subcommand(
-      "plan", "Plan one scenario: summary on stdout, DIR/report.json, DIR/path.csv and DIR/view.html, and with "
-              "--export the robot program and trajectory files (exit 0 path found, 1 no path, 2 bad input)");
+      "plan",
+      "Plan one scenario: summary on stdout, DIR/report.json, DIR/path.csv and DIR/view.html, and with "
+      "--export the robot program and trajectory files (exit 0 path found, 1 no path, 2 bad input)");
   sub->add_option("scenario", o->scenario, "Scenario file (YAML or JSON)")->required()->check(path_given());
   std::string names;
   for (const auto& n : planner_names()) names += (names.empty() ? "" : ", ") + n;

@@ -29,7 +29,8 @@ std::string kind_list() {
 
 int run(const Options& o) {
   if (o.count < 1 || o.count > kMaxCount) {
-    throw InputError("--count: must be between 1 and " + std::to_string(kMaxCount) + ", got " + std::to_string(o.count));
+    throw InputError("--count: must be between 1 and " + std::to_string(kMaxCount) + ", got " +
+                     std::to_string(o.count));
   }
   std::vector<SceneKind> kinds;
   if (o.kind == "all") {
@@ -51,8 +52,8 @@ int run(const Options& o) {
     write_file_atomically(o.out + "/" + s.name + (json ? ".json" : ".yaml"), json ? scene_json(s) : scene_yaml(s));
   }
   if (!o.quiet) {
-    std::cout << "wrote " << scenes.size() << " scenario files (" << o.count << " per kind: " << o.kind
-              << ", seed " << o.seed << ") to " << o.out << "/\n";
+    std::cout << "wrote " << scenes.size() << " scenario files (" << o.count << " per kind: " << o.kind << ", seed "
+              << o.seed << ") to " << o.out << "/\n";
   }
   return kExitDone;
 }
@@ -61,9 +62,9 @@ int run(const Options& o) {
 
 void add_scenes(CLI::App& app, Action& action) {
   auto o = std::make_shared<Options>();
-  CLI::App* sub = app.add_subcommand(
-      "scenes", "Writes seeded benchmark scenarios: DIR/<kind>-<index>.yaml (kinds: " + kind_list() +
-                    "; docs/benchmarks.md defines each)");
+  CLI::App* sub =
+      app.add_subcommand("scenes", "Writes seeded benchmark scenarios: DIR/<kind>-<index>.yaml (kinds: " + kind_list() +
+                                       "; docs/benchmarks.md defines each)");
   sub->add_option("--count", o->count, "Scenes per kind")->capture_default_str();
   sub->add_option("--seed", o->seed, "Seed: scene i of a kind depends on (seed, kind, i) only")
       ->capture_default_str()

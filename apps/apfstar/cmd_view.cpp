@@ -4,17 +4,17 @@
 #include <fstream>
 #include <iostream>
 #include <memory>
-#include <optional>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <sstream>
 
 #include "apfstar/core/error.hpp"
 #include "apfstar/io/atomic_file.hpp"
-#include "apfstar/viewer/path_figure.hpp"
 #include "apfstar/io/report_file.hpp"
 #include "apfstar/io/scenario_problem.hpp"
-#include "apfstar/viewer/view_page.hpp"
 #include "apfstar/planning/path_verdict.hpp"
+#include "apfstar/viewer/path_figure.hpp"
+#include "apfstar/viewer/view_page.hpp"
 #include "cli.hpp"
 
 namespace apfstar::cli {
@@ -165,8 +165,8 @@ int run(const Options& o) {
     int same = 0;
     for (const ViewPath& v : paths) same += v.planner == paths[i].planner ? 1 : 0;
     paths[i].label = paths[i].planner.empty() ? fs::path(paths[i].source).filename().string()
-                     : same > 1              ? paths[i].planner + " (" + paths[i].source + ")"
-                                             : paths[i].planner;
+                     : same > 1               ? paths[i].planner + " (" + paths[i].source + ")"
+                                              : paths[i].planner;
   }
   ViewOptions vo;
   vo.title = o.title;
@@ -194,8 +194,9 @@ int run(const Options& o) {
 void add_view(CLI::App& app, Action& action) {
   auto o = std::make_shared<Options>();
   CLI::App* sub = app.add_subcommand(
-      "view", "A self-contained 3D page (open it in a browser, works offline) of a scenario and the paths of "
-              "reports, overlaid each in its own color; see docs/viewer.md");
+      "view",
+      "A self-contained 3D page (open it in a browser, works offline) of a scenario and the paths of "
+      "reports, overlaid each in its own color; see docs/viewer.md");
   sub->add_option("inputs", o->inputs,
                   "report.json files (each names its scenario), path.csv files, and/or one scenario file")
       ->required()

@@ -11,8 +11,8 @@
 #include "apfstar/io/atomic_file.hpp"
 #include "apfstar/io/robot_file.hpp"
 #include "apfstar/io/svg_figure.hpp"
-#include "apfstar/viewer/view_page.hpp"
 #include "apfstar/kinematics/workspace.hpp"
+#include "apfstar/viewer/view_page.hpp"
 #include "cli.hpp"
 #include "json_out.hpp"
 
@@ -72,8 +72,8 @@ int run(const Options& o) {
   csv.stream() << "x,y,z\n";
   std::string line;
   Figure fig;
-  fig.title = "Monte Carlo workspace of " + robot.name + " (" + std::to_string(o.samples) +
-              " samples, seed " + std::to_string(o.seed) + ")";
+  fig.title = "Monte Carlo workspace of " + robot.name + " (" + std::to_string(o.samples) + " samples, seed " +
+              std::to_string(o.seed) + ")";
   fig.layers.push_back({FigureLayer::Kind::kPoints, {}, "#1f77b4", "flange positions", 0.8});
   WorkspaceCallbacks cb;
   cb.on_point = [&](std::int64_t k, const Vec3& p) {
@@ -96,7 +96,8 @@ int run(const Options& o) {
   if (show_progress) {
     cb.on_progress = [&](std::int64_t done) {
       std::fprintf(stderr, "\rworkspace: %lld / %lld samples (%.0f%%)", static_cast<long long>(done),
-                   static_cast<long long>(o.samples), 100.0 * static_cast<double>(done) / static_cast<double>(o.samples));
+                   static_cast<long long>(o.samples),
+                   100.0 * static_cast<double>(done) / static_cast<double>(o.samples));
       std::fflush(stderr);
     };
   }
@@ -142,17 +143,16 @@ int run(const Options& o) {
 
 void add_workspace(CLI::App& app, Action& action) {
   auto o = std::make_shared<Options>();
-  CLI::App* sub = app.add_subcommand(
-      "workspace", "Monte Carlo workspace: x/y/z ranges beside the paper's Table 2; writes "
-                   "DIR/workspace.csv (points) and DIR/workspace.svg (three projections)");
+  CLI::App* sub = app.add_subcommand("workspace",
+                                     "Monte Carlo workspace: x/y/z ranges beside the paper's Table 2; writes "
+                                     "DIR/workspace.csv (points) and DIR/workspace.svg (three projections)");
   sub->add_option("--robot", o->robot, "Built-in robot name or robot file (YAML, or URDF: *.urdf)")
       ->capture_default_str()
       ->check(path_given());
   sub->add_option("--samples", o->samples, "Number of random configurations")->capture_default_str();
   sub->add_option("--seed", o->seed, "Seed of the random generator")->capture_default_str()->check(whole_seed());
   sub->add_option("--out", o->out, "Output folder")->capture_default_str()->check(path_given());
-  sub->add_option("--csv-max", o->csv_max,
-                  "Write at most this many points to the CSV (an even subset beyond; 0: none)")
+  sub->add_option("--csv-max", o->csv_max, "Write at most this many points to the CSV (an even subset beyond; 0: none)")
       ->capture_default_str();
   sub->add_flag("--json", o->json, "Print JSON: samples, x, y, z (each [min, max])");
   sub->add_flag("--quiet", o->quiet, "No progress on stderr");

@@ -6,8 +6,7 @@
 
 int main(int argc, char** argv) {
   using namespace apfstar::cli;
-  CLI::App app{"apfstar: collision-free paths for 6-axis industrial robots (modified APF + A*)",
-               "apfstar"};
+  CLI::App app{"apfstar: collision-free paths for 6-axis industrial robots (modified APF + A*)", "apfstar"};
   app.require_subcommand(1);
   app.set_version_flag("--version", "apfstar 0.1.0");
   Action action;

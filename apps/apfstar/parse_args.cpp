@@ -36,8 +36,8 @@ const CLI::Validator& whole_seed() {
         const bool digits = !value.empty() && value.find_first_not_of("0123456789") == std::string::npos;
         const auto r = std::from_chars(value.data(), end, seed);
         if (digits && r.ec == std::errc() && r.ptr == end) return "";
-        return "must be a whole number between 0 and " +
-               std::to_string(std::numeric_limits<std::uint64_t>::max()) + ", got '" + value + "'";
+        return "must be a whole number between 0 and " + std::to_string(std::numeric_limits<std::uint64_t>::max()) +
+               ", got '" + value + "'";
       },
       "", "WHOLE_SEED");
   return v;
@@ -130,8 +130,7 @@ int run_guarded(const std::function<int()>& body) {
   }
 }
 
-std::vector<double> parse_numbers(const std::string& text, std::size_t expected,
-                                  const std::string& option) {
+std::vector<double> parse_numbers(const std::string& text, std::size_t expected, const std::string& option) {
   std::vector<double> out;
   std::stringstream ss(text);
   std::string item;
@@ -152,9 +151,8 @@ std::vector<double> parse_numbers(const std::string& text, std::size_t expected,
   }
   if (!text.empty() && text.back() == ',') throw InputError(option + ": trailing comma in '" + text + "'");
   if (out.size() != expected) {
-    throw InputError(option + ": expected " + std::to_string(expected) +
-                     " comma-separated numbers, got " + std::to_string(out.size()) + " in '" +
-                     text + "'");
+    throw InputError(option + ": expected " + std::to_string(expected) + " comma-separated numbers, got " +
+                     std::to_string(out.size()) + " in '" + text + "'");
   }
   return out;
 }

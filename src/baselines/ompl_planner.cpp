@@ -24,8 +24,8 @@
 #include <memory>
 #include <sstream>
 
-#include "apfstar/planning/path_verdict.hpp"
 #include "apfstar/collision/motion_check.hpp"
+#include "apfstar/planning/path_verdict.hpp"
 
 namespace apfstar {
 namespace {
@@ -70,9 +70,7 @@ class ClearanceValidity final : public ob::StateValidityChecker {
   bool isValid(const ob::State* state) const override {
     return si_->satisfiesBounds(state) && ctx_->model->clearance_m(to_joints(state)) > ctx_->floor_m;
   }
-  double clearance(const ob::State* state) const override {
-    return ctx_->model->clearance_m(to_joints(state));
-  }
+  double clearance(const ob::State* state) const override { return ctx_->model->clearance_m(to_joints(state)); }
 
  private:
   const CheckContext* ctx_;
@@ -80,8 +78,7 @@ class ClearanceValidity final : public ob::StateValidityChecker {
 
 class CertifiedMotion final : public ob::MotionValidator {
  public:
-  CertifiedMotion(const ob::SpaceInformationPtr& si, CheckContext& ctx)
-      : ob::MotionValidator(si), ctx_(&ctx) {}
+  CertifiedMotion(const ob::SpaceInformationPtr& si, CheckContext& ctx) : ob::MotionValidator(si), ctx_(&ctx) {}
 
   bool checkMotion(const ob::State* s1, const ob::State* s2) const override {
     ctx_->motion_checks.fetch_add(1, std::memory_order_relaxed);
@@ -90,8 +87,7 @@ class CertifiedMotion final : public ob::MotionValidator {
     return check_segment(*ctx_->model, to_joints(s1), to_joints(s2), ctx_->motion).collision_free;
   }
 
-  bool checkMotion(const ob::State* s1, const ob::State* s2,
-                   std::pair<ob::State*, double>& last_valid) const override {
+  bool checkMotion(const ob::State* s1, const ob::State* s2, std::pair<ob::State*, double>& last_valid) const override {
     ctx_->motion_checks.fetch_add(1, std::memory_order_relaxed);
     const Joints a = to_joints(s1);
     const Joints b = to_joints(s2);
@@ -116,8 +112,7 @@ std::uint_fast32_t ompl_seed(std::uint64_t seed) {
   return s == 0 ? 1u : s;
 }
 
-ob::PlannerPtr make_planner(const std::string& name, const ob::SpaceInformationPtr& si,
-                            const PlannerSettings& s) {
+ob::PlannerPtr make_planner(const std::string& name, const ob::SpaceInformationPtr& si, const PlannerSettings& s) {
   if (name == "rrt-connect") {
     auto p = std::make_shared<og::RRTConnect>(si);
     if (s.ompl.range_rad > 0) p->setRange(s.ompl.range_rad);
@@ -193,9 +188,7 @@ bool is_ompl_planner(const std::string& name) {
 
 PlanResult plan_ompl(const Problem& problem) {
   const auto t0 = std::chrono::steady_clock::now();
-  const auto elapsed_s = [&] {
-    return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  };
+  const auto elapsed_s = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(); };
   const PlannerSettings& settings = problem.settings;
   const CollisionModel& model = *problem.model;
   const Robot& robot = model.robot();
@@ -217,18 +210,20 @@ PlanResult plan_ompl(const Problem& problem) {
 
   if (!is_ompl_planner(settings.name)) return done(PlanStatus::kNoPath, "unknown OMPL planner '" + settings.name + "'");
   if (const int j = robot.first_joint_outside_limits(problem.start, 1e-9); j >= 0) {
-    return done(PlanStatus::kBlocked, "the start configuration has joint " + std::to_string(j + 1) + " outside its limits");
+    return done(PlanStatus::kBlocked,
+                "the start configuration has joint " + std::to_string(j + 1) + " outside its limits");
   }
   if (const ClosestPair c = model.closest(problem.start); !(c.distance_m > ctx.floor_m)) {
-    return done(PlanStatus::kBlocked, "the start configuration is in collision (" + model.describe(c) +
-                                          ", clearance " + num(c.distance_m) + " m)");
+    return done(PlanStatus::kBlocked, "the start configuration is in collision (" + model.describe(c) + ", clearance " +
+                                          num(c.distance_m) + " m)");
   }
   if (const int j = robot.first_joint_outside_limits(problem.goal, 1e-9); j >= 0) {
-    return done(PlanStatus::kNoPath, "the goal configuration has joint " + std::to_string(j + 1) + " outside its limits");
+    return done(PlanStatus::kNoPath,
+                "the goal configuration has joint " + std::to_string(j + 1) + " outside its limits");
   }
   if (const ClosestPair c = model.closest(problem.goal); !(c.distance_m > ctx.floor_m)) {
-    return done(PlanStatus::kNoPath, "the goal configuration is in collision (" + model.describe(c) +
-                                         ", clearance " + num(c.distance_m) + " m)");
+    return done(PlanStatus::kNoPath, "the goal configuration is in collision (" + model.describe(c) + ", clearance " +
+                                         num(c.distance_m) + " m)");
   }
 
   // Before anything that owns an RNG exists (see the header: seeding).
@@ -317,8 +312,8 @@ PlanResult plan_ompl(const Problem& problem) {
   r.path = std::move(path);
   return done(PlanStatus::kReached,
               settings.name + " reached the goal: " + std::to_string(r.path.size()) + " waypoints" +
-                  (simplified ? " after simplification (" + std::to_string(raw_states) + " as found)" : "") +
-                  note + ", every segment certified");
+                  (simplified ? " after simplification (" + std::to_string(raw_states) + " as found)" : "") + note +
+                  ", every segment certified");
 }
 
 }  // namespace apfstar

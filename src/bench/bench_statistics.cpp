@@ -145,7 +145,6 @@ void add_targets(BenchReport& report) {
 
 }  // namespace
 
-
 bool BenchReport::targets_met() const {
   return std::all_of(targets.begin(), targets.end(), [](const BenchTarget& t) { return t.met; });
 }

@@ -43,8 +43,9 @@ std::string csv_cell(const std::optional<double>& v) { return v ? exact(*v) : ""
 
 void table(std::string& md, const std::vector<BenchRow>& rows, bool with_kind) {
   md += with_kind ? "| kind | planner " : "| planner ";
-  md += "| success | median time (s) | p95 time (s) | time / rrt-connect | median path (m) | "
-        "median joint path (rad) | median min clearance (m) | median target error (m) |\n";
+  md +=
+      "| success | median time (s) | p95 time (s) | time / rrt-connect | median path (m) | "
+      "median joint path (rad) | median min clearance (m) | median target error (m) |\n";
   md += with_kind ? "|---|---" : "|---";
   md += "|---:|---:|---:|---:|---:|---:|---:|---:|\n";
   for (const BenchRow& r : rows) {
@@ -57,7 +58,6 @@ void table(std::string& md, const std::vector<BenchRow>& rows, bool with_kind) {
           fmt("%.2e", r.median_target_error_m) + " |\n";
   }
 }
-
 
 }  // namespace
 
@@ -77,8 +77,8 @@ nlohmann::ordered_json bench_json(const BenchReport& report) {
   for (const BenchRow& r : report.overall) j["overall"].push_back(row_json(r));
   j["targets"] = nlohmann::ordered_json::array();
   for (const BenchTarget& t : report.targets) {
-    j["targets"].push_back({{"kind", t.kind}, {"target", t.target}, {"met", t.met}, {"evaluated", t.evaluated},
-                            {"detail", t.detail}});
+    j["targets"].push_back(
+        {{"kind", t.kind}, {"target", t.target}, {"met", t.met}, {"evaluated", t.evaluated}, {"detail", t.detail}});
   }
   j["targets_met"] = report.targets_met();
   j["certification_failures"] = report.certification_failures;
@@ -98,13 +98,15 @@ nlohmann::ordered_json bench_json(const BenchReport& report) {
     o["iterations"] = r.iterations;
     o["waypoints"] = r.waypoints;
     o["path_length_m"] = r.success ? nlohmann::ordered_json(r.path_length_m) : nlohmann::ordered_json(nullptr);
-    o["joint_path_length_rad"] = r.success ? nlohmann::ordered_json(r.joint_path_length_rad) : nlohmann::ordered_json(nullptr);
+    o["joint_path_length_rad"] =
+        r.success ? nlohmann::ordered_json(r.joint_path_length_rad) : nlohmann::ordered_json(nullptr);
     o["min_clearance_m"] = r.success ? nlohmann::ordered_json(r.min_clearance_m) : nlohmann::ordered_json(nullptr);
     o["target_error_m"] = r.target_error_m;
     o["raw_path_length_m"] = r.success ? nlohmann::ordered_json(r.raw_path_length_m) : nlohmann::ordered_json(nullptr);
     o["shortening_time_s"] = r.shortening_time_s;
-    o["trajectory_duration_s"] =
-        r.success && r.trajectory_duration_s > 0 ? nlohmann::ordered_json(r.trajectory_duration_s) : nlohmann::ordered_json(nullptr);
+    o["trajectory_duration_s"] = r.success && r.trajectory_duration_s > 0
+                                     ? nlohmann::ordered_json(r.trajectory_duration_s)
+                                     : nlohmann::ordered_json(nullptr);
     o["message"] = r.message;
     j["runs"].push_back(o);
   }
@@ -145,15 +147,17 @@ std::string bench_runs_csv(const BenchReport& report) {
 
 std::string bench_markdown(const BenchReport& report) {
   std::string md = "# apfstar bench\n\n";
-  md += "Scenes: " + report.source + " (" + std::to_string(report.scene_names.size()) + " scenes); repeats: " +
-        std::to_string(report.repeats) + "; time limit: " +
+  md += "Scenes: " + report.source + " (" + std::to_string(report.scene_names.size()) +
+        " scenes); repeats: " + std::to_string(report.repeats) + "; time limit: " +
         (report.time_limit_s ? fmt("%g", *report.time_limit_s) + " s" : std::string("each scene's (default 10 s)")) +
         "; wall time " + fmt("%.1f", report.wall_time_s) + " s.";
   if (!report.machine.empty()) md += " Machine: " + report.machine + ".";
-  md += "\n\nSuccess: the planner reached the goal AND its path was re-certified here (starts at the start, "
-        "within the limits, every segment certified collision-free, ends at the goal), both the planner's path and the final path. "
-        "Times (the planner's planning time) and target errors: every run; path lengths and clearances: the final "
-        "path of successful runs, as `apfstar plan` reports it (shortened and smoothed unless --raw).\n\n";
+  md +=
+      "\n\nSuccess: the planner reached the goal AND its path was re-certified here (starts at the start, "
+      "within the limits, every segment certified collision-free, ends at the goal), both the planner's path and the "
+      "final path. "
+      "Times (the planner's planning time) and target errors: every run; path lengths and clearances: the final "
+      "path of successful runs, as `apfstar plan` reports it (shortened and smoothed unless --raw).\n\n";
   md += "## Per scene kind\n\n";
   table(md, report.rows, true);
   md += "\n## All scenes\n\n";
@@ -167,7 +171,10 @@ std::string bench_markdown(const BenchReport& report) {
     for (const BenchTarget& t : report.targets) {
       (t.met ? met : missed) += 1;
       md += "| " + t.kind + " | " + target_title(t.target) + " | " +
-            (!t.evaluated ? "n/a" : t.met ? "met" : "**NOT MET**") + " | " + t.detail + " |\n";
+            (!t.evaluated ? "n/a"
+             : t.met      ? "met"
+                          : "**NOT MET**") +
+            " | " + t.detail + " |\n";
     }
     // Appended piece by piece: g++ 12 reports a false -Wrestrict for "\n" + (a ? b : c).
     md += '\n';
@@ -192,6 +199,5 @@ std::string bench_markdown(const BenchReport& report) {
   }
   return md;
 }
-
 
 }  // namespace apfstar

@@ -13,9 +13,7 @@ namespace {
 
 /// Largest distance of any point of `c` from joint j's axis (j = 0..5 turns frames j+1..6), in
 /// every configuration, for DH and joint-origin chains alike (robot.hpp).
-double motion_bound(const Robot& robot, const LinkCapsule& c, int j) {
-  return joint_motion_bound_m(robot, c, j);
-}
+double motion_bound(const Robot& robot, const LinkCapsule& c, int j) { return joint_motion_bound_m(robot, c, j); }
 
 CapsuleBounds bounds_of(const Capsule& c, double reach_m) {
   const Vec3 axis = c.b_m - c.a_m;
@@ -24,8 +22,7 @@ CapsuleBounds bounds_of(const Capsule& c, double reach_m) {
 
 }  // namespace
 
-CollisionModel::CollisionModel(const Robot& robot, std::vector<Sphere> obstacles,
-                               std::optional<ToolCapsule> tool)
+CollisionModel::CollisionModel(const Robot& robot, std::vector<Sphere> obstacles, std::optional<ToolCapsule> tool)
     : robot_(robot), fk_(robot), obstacles_(std::move(obstacles)), obstacle_columns_(obstacles_) {
   for (const LinkCapsule& c : robot_.capsules) capsules_.push_back({c, true, {}});
   const int base = static_cast<int>(capsules_.size());
@@ -40,8 +37,7 @@ CollisionModel::CollisionModel(const Robot& robot, std::vector<Sphere> obstacles
                          {}});
   }
   if (static_cast<int>(capsules_.size()) > kMaxCapsules) {
-    throw std::invalid_argument("a robot may have at most " + std::to_string(kMaxCapsules - 2) +
-                                " capsules");
+    throw std::invalid_argument("a robot may have at most " + std::to_string(kMaxCapsules - 2) + " capsules");
   }
   if (!robot_.self_pairs_given) {
     std::vector<RobotBody> bodies;
@@ -135,19 +131,17 @@ double CollisionModel::clearance_m(const Joints& q) const {
 APFSTAR_CPU_CLONES [[gnu::flatten]] double CollisionModel::clearance_m(const Joints& q, LinkGeometry& scratch) const {
   geometry(q, scratch);
   double best = std::numeric_limits<double>::infinity();
-  for_each_pair<PairLimit::kTightening>(scratch, [&](const PairIndex&) { return best; },
-                                        [&](const PairIndex&, double d) { best = std::min(best, d); });
+  for_each_pair<PairLimit::kTightening>(
+      scratch, [&](const PairIndex&) { return best; }, [&](const PairIndex&, double d) { best = std::min(best, d); });
   return best;
 }
 
 std::string CollisionModel::describe(const ClosestPair& pair) const {
   switch (pair.kind) {
     case ClosestPair::Kind::kObstacle:
-      return "link '" + capsules_[pair.capsule].link.name + "' and obstacle " +
-             std::to_string(pair.other + 1);
+      return "link '" + capsules_[pair.capsule].link.name + "' and obstacle " + std::to_string(pair.other + 1);
     case ClosestPair::Kind::kSelf:
-      return "links '" + capsules_[pair.capsule].link.name + "' and '" +
-             capsules_[pair.other].link.name + "'";
+      return "links '" + capsules_[pair.capsule].link.name + "' and '" + capsules_[pair.other].link.name + "'";
     case ClosestPair::Kind::kNone:
       break;
   }

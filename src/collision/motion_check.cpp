@@ -83,8 +83,7 @@ SegmentCheck check_segment(const CollisionModel& model, const Joints& a, const J
   return out;
 }
 
-PathCheck check_path(const CollisionModel& model, std::span<const Joints> path,
-                     const MotionCheckSettings& settings) {
+PathCheck check_path(const CollisionModel& model, std::span<const Joints> path, const MotionCheckSettings& settings) {
   PathCheck out;
   if (path.empty()) return out;
   if (path.size() == 1) {

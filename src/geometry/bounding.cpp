@@ -75,8 +75,7 @@ class Welzl {
 
   /// The ball with p, q, r, s on its boundary (their circumsphere); for coplanar points, the
   /// smallest ball containing the four (it is determined by two or three of them).
-  [[nodiscard]] Ball ball4(const Vec3& p, const Vec3& q, const Vec3& r,
-                           const Vec3& s) const noexcept {
+  [[nodiscard]] Ball ball4(const Vec3& p, const Vec3& q, const Vec3& r, const Vec3& s) const noexcept {
     const Vec3 a = q - p;
     const Vec3 b = r - p;
     const Vec3 c = s - p;
@@ -86,8 +85,7 @@ class Welzl {
       return smallest_of_four(p, q, r, s);
     }
     const Vec3 offset =
-        (a.squaredNorm() * bxc + b.squaredNorm() * c.cross(a) + c.squaredNorm() * a.cross(b)) /
-        (2.0 * det);
+        (a.squaredNorm() * bxc + b.squaredNorm() * c.cross(a) + c.squaredNorm() * a.cross(b)) / (2.0 * det);
     return make(p + offset, offset.norm());
   }
 
@@ -101,8 +99,7 @@ class Welzl {
     return ball2(q, r);
   }
 
-  [[nodiscard]] Ball smallest_of_four(const Vec3& p, const Vec3& q, const Vec3& r,
-                                      const Vec3& s) const noexcept {
+  [[nodiscard]] Ball smallest_of_four(const Vec3& p, const Vec3& q, const Vec3& r, const Vec3& s) const noexcept {
     const Vec3* v[4] = {&p, &q, &r, &s};
     auto contains_all = [&](const Ball& ball) {
       return !outside(ball, p) && !outside(ball, q) && !outside(ball, r) && !outside(ball, s);

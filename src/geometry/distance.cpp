@@ -15,8 +15,8 @@ static_assert(std::is_aggregate_v<SegmentClosestPoints>);
 static_assert(std::is_aggregate_v<SurfaceDistance>);
 
 APFSTAR_CPU_CLONES
-void capsule_sphere_axis2_m2(const CapsuleAxis& axis, const SphereColumns& s, std::size_t first,
-                             std::size_t count, double* __restrict axis2_m2) noexcept {
+void capsule_sphere_axis2_m2(const CapsuleAxis& axis, const SphereColumns& s, std::size_t first, std::size_t count,
+                             double* __restrict axis2_m2) noexcept {
   const CapsuleAxis a = axis;  // a local copy, so the compiler keeps it in registers
   const double* __restrict x = s.x_m.data() + first;
   const double* __restrict y = s.y_m.data() + first;

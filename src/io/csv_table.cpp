@@ -34,8 +34,7 @@ bool parse_finite(std::string_view text, double& v) {
   return r.ec == std::errc() && r.ptr == end && std::isfinite(v);
 }
 
-CsvTable::CsvTable(const std::string& text, CsvLayout layout)
-    : layout_(std::move(layout)), in_(text) {
+CsvTable::CsvTable(const std::string& text, CsvLayout layout) : layout_(std::move(layout)), in_(text) {
   split(layout_.header, cells_);
   columns_.assign(cells_.begin(), cells_.end());
   values_.resize(columns_.size());
@@ -77,8 +76,7 @@ bool CsvTable::next() {
     ++rows_;
     return true;
   }
-  if (!seen_header_)
-    throw InputError(layout_.file + ": empty file, expected the header '" + layout_.header + "'");
+  if (!seen_header_) throw InputError(layout_.file + ": empty file, expected the header '" + layout_.header + "'");
   return false;
 }
 

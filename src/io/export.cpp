@@ -25,11 +25,9 @@ std::string known_formats() { return "rapid, trajectory-csv, trajectory-json"; }
 
 void append_number(std::string& out, double v) {
   char buf[32];
-  const auto r =
-      std::to_chars(buf, buf + sizeof buf, v == 0.0 ? 0.0 : v);  // shortest exact; no "-0"
+  const auto r = std::to_chars(buf, buf + sizeof buf, v == 0.0 ? 0.0 : v);  // shortest exact; no "-0"
   out.append(buf, r.ptr);
 }
-
 
 /// A JSON value's type as a message names it: "a string", "a number", ...
 std::string json_type_name(const nlohmann::json& v) {
@@ -57,15 +55,10 @@ std::vector<ExportFormat> parse_export_formats(const std::string& list, const st
   std::vector<ExportFormat> out;
   for (const std::string& raw : io::split(list, ',')) {
     const std::string name(io::trimmed(raw));
-    if (name.empty())
-      throw InputError(option + ": empty format in '" + list + "' (formats: " + known_formats() +
-                       ")");
+    if (name.empty()) throw InputError(option + ": empty format in '" + list + "' (formats: " + known_formats() + ")");
     const auto f = parse_export_format(name);
-    if (!f)
-      throw InputError(option + ": unknown format '" + name + "' (formats: " + known_formats() +
-                       ")");
-    if (std::find(out.begin(), out.end(), *f) != out.end())
-      throw InputError(option + ": '" + name + "' given twice");
+    if (!f) throw InputError(option + ": unknown format '" + name + "' (formats: " + known_formats() + ")");
+    if (std::find(out.begin(), out.end(), *f) != out.end()) throw InputError(option + ": '" + name + "' given twice");
     out.push_back(*f);
   }
   return out;
@@ -136,8 +129,7 @@ nlohmann::json joint_trajectory_json(std::span<const TrajectoryState> samples, c
   };
   for (const TrajectoryState& s : samples) {
     auto sec = static_cast<std::int64_t>(std::floor(s.time_s));
-    auto nanosec =
-        static_cast<std::int64_t>(std::llround((s.time_s - static_cast<double>(sec)) * 1e9));
+    auto nanosec = static_cast<std::int64_t>(std::llround((s.time_s - static_cast<double>(sec)) * 1e9));
     if (nanosec >= 1'000'000'000) {
       ++sec;
       nanosec -= 1'000'000'000;
@@ -164,8 +156,7 @@ JointTrajectoryFile read_joint_trajectory_json(const std::string& text, const st
   };
   if (!j.is_object()) fail("(top)", "expected an object");
   JointTrajectoryFile out;
-  if (!j.contains("joint_names") || !j["joint_names"].is_array() ||
-      j["joint_names"].size() != kDof) {
+  if (!j.contains("joint_names") || !j["joint_names"].is_array() || j["joint_names"].size() != kDof) {
     fail("joint_names", "expected 6 names");
   }
   for (const auto& n : j["joint_names"]) {
@@ -174,23 +165,20 @@ JointTrajectoryFile read_joint_trajectory_json(const std::string& text, const st
   }
   if (!j.contains("points") || !j["points"].is_array() || j["points"].empty())
     fail("points", "expected a non-empty list");
-  if (j["points"].size() > kMaxRows)
-    fail("points", "more than " + std::to_string(kMaxRows) + " points");
+  if (j["points"].size() > kMaxRows) fail("points", "more than " + std::to_string(kMaxRows) + " points");
   for (std::size_t i = 0; i < j["points"].size(); ++i) {
     const auto& p = j["points"][i];
     const std::string where = "points[" + std::to_string(i) + "]";
     if (!p.is_object()) fail(where, "expected an object");
     TrajectoryState s;
-    const std::pair<const char*, Joints*> fields[] = {{"positions", &s.position_rad},
-                                                      {"velocities", &s.velocity_rad_s},
-                                                      {"accelerations", &s.acceleration_rad_s2}};
+    const std::pair<const char*, Joints*> fields[] = {
+        {"positions", &s.position_rad}, {"velocities", &s.velocity_rad_s}, {"accelerations", &s.acceleration_rad_s2}};
     for (const auto& [key, target] : fields) {
       if (!p.contains(key) || !p[key].is_array() || p[key].size() != kDof)
         fail(where + "." + key, "expected 6 numbers");
       for (int k = 0; k < kDof; ++k) {
         const auto& v = p[key][static_cast<std::size_t>(k)];
-        if (!v.is_number() || !std::isfinite(v.get<double>()))
-          fail(where + "." + key, "expected finite numbers");
+        if (!v.is_number() || !std::isfinite(v.get<double>())) fail(where + "." + key, "expected finite numbers");
         (*target)[k] = v.get<double>();
       }
     }
@@ -200,8 +188,8 @@ JointTrajectoryFile read_joint_trajectory_json(const std::string& text, const st
     if (!t.contains("sec") || !t["sec"].is_number_integer() || t["sec"].get<std::int64_t>() < 0) {
       fail(where + ".time_from_start.sec", "expected an integer >= 0");
     }
-    if (!t.contains("nanosec") || !t["nanosec"].is_number_integer() ||
-        t["nanosec"].get<std::int64_t>() < 0 || t["nanosec"].get<std::int64_t>() > 999'999'999) {
+    if (!t.contains("nanosec") || !t["nanosec"].is_number_integer() || t["nanosec"].get<std::int64_t>() < 0 ||
+        t["nanosec"].get<std::int64_t>() > 999'999'999) {
       fail(where + ".time_from_start.nanosec", "expected an integer in [0, 999999999]");
     }
     s.time_s = static_cast<double>(t["sec"].get<std::int64_t>()) +
@@ -231,18 +219,15 @@ ExportSource export_source(const Problem& problem, const PipelineResult& result,
 }
 
 std::string export_text(ExportFormat format, const ExportSource& source) {
-  const std::vector<TrajectoryState> samples =
-      source.trajectory.sample(source.timing.sample_rate_hz);
+  const std::vector<TrajectoryState> samples = source.trajectory.sample(source.timing.sample_rate_hz);
   const CollisionModel& model = *source.model;
   if (format == ExportFormat::kTrajectoryCsv) return trajectory_csv(samples);
-  if (format == ExportFormat::kTrajectoryJson)
-    return joint_trajectory_json(samples, model.robot()).dump(1) + "\n";
+  if (format == ExportFormat::kTrajectoryJson) return joint_trajectory_json(samples, model.robot()).dump(1) + "\n";
   // RAPID: the speed data's TCP speed is the timed trajectory's peak flange speed (Jacobian times
   // joint velocity at the samples).
   double peak_m_s = 0.0;
   for (const TrajectoryState& s : samples) {
-    const Jacobian6 jac =
-        flange_jacobian(model.kinematics(), model.kinematics().frames(s.position_rad));
+    const Jacobian6 jac = flange_jacobian(model.kinematics(), model.kinematics().frames(s.position_rad));
     peak_m_s = std::max(peak_m_s, (jac.topRows<3>() * s.velocity_rad_s).norm());
   }
   RapidSettings rs;
@@ -252,37 +237,30 @@ std::string export_text(ExportFormat format, const ExportSource& source) {
   RapidProgram program = rapid_program(model, source.path, rs);
   char buf[256];
   std::vector<std::string>& c = program.comments;
-  c.push_back("Written by apfstar from " +
-              (source.report.empty() ? std::string("a plan") : source.report) + ":");
-  c.push_back("planner " + source.planner + ", scenario " + source.scenario + ", robot " +
-              model.robot().name + ".");
+  c.push_back("Written by apfstar from " + (source.report.empty() ? std::string("a plan") : source.report) + ":");
+  c.push_back("planner " + source.planner + ", scenario " + source.scenario + ", robot " + model.robot().name + ".");
   c.push_back("Joint targets in degrees, joint 1 first; 9E9: no external axis.");
   double min_clear = 1e300;
   for (std::size_t k = 1; k < program.targets.size(); ++k)
     min_clear = std::min(min_clear, program.targets[k].clearance_m);
-  std::snprintf(buf, sizeof buf,
-                "%zu targets decimated from the %d waypoints of the path: the straight joint",
+  std::snprintf(buf, sizeof buf, "%zu targets decimated from the %d waypoints of the path: the straight joint",
                 program.targets.size(), program.waypoints);
   c.push_back(buf);
-  std::snprintf(buf, sizeof buf,
-                "motion between consecutive targets, as written, is certified collision-free");
+  std::snprintf(buf, sizeof buf, "motion between consecutive targets, as written, is certified collision-free");
   c.push_back(buf);
   if (program.targets.size() > 1) {
-    std::snprintf(buf, sizeof buf, "(kept clearance %.4f m; smallest met %.4f m).",
-                  source.clearance_m, min_clear);
+    std::snprintf(buf, sizeof buf, "(kept clearance %.4f m; smallest met %.4f m).", source.clearance_m, min_clear);
     c.push_back(buf);
   }
   if (source.zone == "fine") {
     c.push_back("Every target is a fine point: the robot moves exactly along those motions.");
   } else {
     c.push_back("Fly-by zones round the corners; that rounding is the controller's, not certified");
-    c.push_back(
-        "(a zone is at most a quarter of the local clearance and of the moves; 'export --zone");
+    c.push_back("(a zone is at most a quarter of the local clearance and of the moves; 'export --zone");
     c.push_back("fine' stops at every target instead).");
   }
   c.push_back("The program first moves to the start (jt_0): run it with the robot at the start.");
-  std::snprintf(buf, sizeof buf,
-                "apfstar's timed trajectory: %.3f s at speed %g; v_apfstar: its peak flange speed.",
+  std::snprintf(buf, sizeof buf, "apfstar's timed trajectory: %.3f s at speed %g; v_apfstar: its peak flange speed.",
                 source.trajectory.duration_s(), source.timing.speed_scale);
   c.push_back(buf);
   return rapid_module(program);
@@ -303,16 +281,13 @@ PlanReport read_plan_report(const std::string& file) {
     throw InputError(file + ": success must be true or false, got " + json_type_name(j["success"]));
   }
   if (!j["success"].get<bool>()) {
-    throw InputError(file +
-                     ": success is false: the plan did not reach the goal, nothing to export");
+    throw InputError(file + ": success is false: the plan did not reach the goal, nothing to export");
   }
   PlanReport r;
   r.path = read_path_file(file);
   r.timing = timing_settings_from_report(j, file);
-  r.planner =
-      j.contains("planner") && j["planner"].is_string() ? j["planner"].get<std::string>() : "";
-  if (!j.contains("scenario") || !j["scenario"].is_string())
-    throw InputError(file + ": scenario: missing");
+  r.planner = j.contains("planner") && j["planner"].is_string() ? j["planner"].get<std::string>() : "";
+  if (!j.contains("scenario") || !j["scenario"].is_string()) throw InputError(file + ": scenario: missing");
   r.scenario = j["scenario"].get<std::string>();
   r.document = std::move(j);
   return r;

@@ -35,10 +35,9 @@ std::string degrees_text(double q_rad, int decimals) {
 // ---- RAPID.
 
 const std::vector<RapidZone>& rapid_zones() {
-  static const std::vector<RapidZone> zones = {
-      {"z0", 0.3}, {"z1", 1},     {"z5", 5},     {"z10", 10},  {"z15", 15},
-      {"z20", 20}, {"z30", 30},   {"z40", 40},   {"z50", 50},  {"z60", 60},
-      {"z80", 80}, {"z100", 100}, {"z150", 150}, {"z200", 200}};
+  static const std::vector<RapidZone> zones = {{"z0", 0.3}, {"z1", 1},     {"z5", 5},     {"z10", 10},  {"z15", 15},
+                                               {"z20", 20}, {"z30", 30},   {"z40", 40},   {"z50", 50},  {"z60", 60},
+                                               {"z80", 80}, {"z100", 100}, {"z150", 150}, {"z200", 200}};
   return zones;
 }
 
@@ -46,14 +45,12 @@ double rapid_rounded_rad(double q_rad, int decimals) {
   return deg_to_rad(std::strtod(degrees_text(q_rad, decimals).c_str(), nullptr));
 }
 
-RapidProgram rapid_program(const CollisionModel& model, std::span<const Joints> path,
-                           const RapidSettings& settings) {
+RapidProgram rapid_program(const CollisionModel& model, std::span<const Joints> path, const RapidSettings& settings) {
   if (path.empty()) throw InputError("rapid: the path is empty");
   const bool named_zone = std::any_of(rapid_zones().begin(), rapid_zones().end(),
                                       [&](const RapidZone& z) { return settings.zone == z.name; });
   if (settings.zone != "auto" && settings.zone != "fine" && !named_zone) {
-    throw InputError("rapid: unknown zone '" + settings.zone +
-                     "' (auto, fine, z0, z1, z5, ..., z200)");
+    throw InputError("rapid: unknown zone '" + settings.zone + "' (auto, fine, z0, z1, z5, ..., z200)");
   }
   const std::size_t n = path.size();
   std::vector<Joints> rounded(n);
@@ -66,8 +63,8 @@ RapidProgram rapid_program(const CollisionModel& model, std::span<const Joints> 
   // The path keeps clearance_m; its waypoints rounded to the written decimals move by at most
   // 0.5e-4 deg per joint (~4e-6 m at the links), so the motions between rounded targets are asked
   // for clearance_m less 0.1 mm (or none), plus the single-precision rounding and 2e-5 m.
-  checks.margin_m = std::max(0.0, settings.clearance_m - kRoundingAllowanceM) + 2e-5 +
-                    rounding_rad * closing_rate_m_per_rad(model);
+  checks.margin_m =
+      std::max(0.0, settings.clearance_m - kRoundingAllowanceM) + 2e-5 + rounding_rad * closing_rate_m_per_rad(model);
   RapidProgram p;
   p.module_name = settings.module_name;
   p.v_tcp_mm_s = settings.v_tcp_mm_s;
@@ -77,8 +74,7 @@ RapidProgram rapid_program(const CollisionModel& model, std::span<const Joints> 
   {
     const SegmentCheck c = check_segment(model, rounded[0], rounded[0], checks);
     if (!c.collision_free)
-      throw InputError(
-          "rapid: the rounded start configuration is within the rounding margin of an obstacle");
+      throw InputError("rapid: the rounded start configuration is within the rounding margin of an obstacle");
     p.targets[0].clearance_m = c.min_clearance_m;
   }
   std::size_t i = 0;
@@ -94,8 +90,8 @@ RapidProgram rapid_program(const CollisionModel& model, std::span<const Joints> 
       break;
     }
     if (!found) {
-      throw InputError("rapid: the motion from waypoint " + std::to_string(i) + " to " +
-                       std::to_string(i + 1) + ", rounded to " + std::to_string(settings.decimals) +
+      throw InputError("rapid: the motion from waypoint " + std::to_string(i) + " to " + std::to_string(i + 1) +
+                       ", rounded to " + std::to_string(settings.decimals) +
                        " decimals of a degree, is not certified with the clearance to keep (" +
                        std::to_string(checks.margin_m) + " m)");
     }
@@ -107,10 +103,8 @@ RapidProgram rapid_program(const CollisionModel& model, std::span<const Joints> 
       p.targets[k].zone = settings.zone;
       continue;
     }
-    const double clear_mm =
-        1000.0 * std::min(p.targets[k].clearance_m, p.targets[k + 1].clearance_m);
-    const Vec3 a = fk.flange_position(p.targets[k - 1].joints_rad),
-               b = fk.flange_position(p.targets[k].joints_rad);
+    const double clear_mm = 1000.0 * std::min(p.targets[k].clearance_m, p.targets[k + 1].clearance_m);
+    const Vec3 a = fk.flange_position(p.targets[k - 1].joints_rad), b = fk.flange_position(p.targets[k].joints_rad);
     const Vec3 c = fk.flange_position(p.targets[k + 1].joints_rad);
     const double move_mm = 1000.0 * std::min((b - a).norm(), (c - b).norm());
     const double limit = 0.25 * std::min(clear_mm, move_mm);
@@ -126,8 +120,7 @@ RapidProgram rapid_program(const CollisionModel& model, std::span<const Joints> 
 std::string rapid_module(const RapidProgram& program, int decimals) {
   std::ostringstream out;
   out << "MODULE " << program.module_name << "\n";
-  for (const std::string& c : program.comments)
-    out << "    !" << (c.empty() ? "" : " ") << c << "\n";
+  for (const std::string& c : program.comments) out << "    !" << (c.empty() ? "" : " ") << c << "\n";
   char v[32];
   std::snprintf(v, sizeof v, "%.0f", std::max(1.0, std::ceil(program.v_tcp_mm_s)));
   out << "    CONST speeddata v_apfstar := [" << v << ",500,5000,1000];\n";
@@ -151,8 +144,7 @@ std::string rapid_module(const RapidProgram& program, int decimals) {
   }
   out << "\n    PROC main()\n";
   for (std::size_t k = 0; k < program.targets.size(); ++k) {
-    out << "        MoveAbsJ " << target_name(k) << "\\NoEOffs, v_apfstar, "
-        << program.targets[k].zone << ", tool0;\n";
+    out << "        MoveAbsJ " << target_name(k) << "\\NoEOffs, v_apfstar, " << program.targets[k].zone << ", tool0;\n";
   }
   out << "    ENDPROC\nENDMODULE\n";
   return out.str();
@@ -165,13 +157,7 @@ RapidModuleFile read_rapid_module(const std::string& text, const std::string& na
   std::istringstream in(text);
   std::string line;
   int line_no = 0;
-  enum class State {
-    kBeforeModule,
-    kModule,
-    kMain,
-    kAfterMain,
-    kEnded
-  } state = State::kBeforeModule;
+  enum class State { kBeforeModule, kModule, kMain, kAfterMain, kEnded } state = State::kBeforeModule;
   auto fail = [&](const std::string& what) -> void {
     throw InputError(name + ": line " + std::to_string(line_no) + ": " + what);
   };
@@ -205,29 +191,25 @@ RapidModuleFile read_rapid_module(const std::string& text, const std::string& na
       }
       if (code.rfind("CONST jointtarget ", 0) == 0) {
         const auto eq = code.find(":=");
-        if (eq == std::string::npos || code.back() != ';')
-          fail("expected 'CONST jointtarget name := [[...],[...]];'");
+        if (eq == std::string::npos || code.back() != ';') fail("expected 'CONST jointtarget name := [[...],[...]];'");
         const std::string id = trim(code.substr(18, eq - 18));
         std::string value = trim(code.substr(eq + 2));
         value.pop_back();  // ';'
         value = trim(value);
-        if (value.size() < 4 || value.rfind("[[", 0) != 0 ||
-            value.substr(value.size() - 2) != "]]") {
+        if (value.size() < 4 || value.rfind("[[", 0) != 0 || value.substr(value.size() - 2) != "]]") {
           fail("expected [[6 joint values],[6 external axes]]");
         }
         const auto mid = value.find("],[");
         if (mid == std::string::npos) fail("expected [[6 joint values],[6 external axes]]");
         const std::vector<std::string> joints = split(value.substr(2, mid - 2), ',');
-        const std::vector<std::string> ext =
-            split(value.substr(mid + 3, value.size() - 2 - (mid + 3)), ',');
+        const std::vector<std::string> ext = split(value.substr(mid + 3, value.size() - 2 - (mid + 3)), ',');
         if (joints.size() != kDof) fail("jointtarget " + id + ": expected 6 joint values");
         if (ext.size() != kDof) fail("jointtarget " + id + ": expected 6 external axis values");
         Joints q;
         for (int j = 0; j < kDof; ++j) {
           double deg = 0;
           if (!io::parse_finite(trim(joints[static_cast<std::size_t>(j)]), deg))
-            fail("jointtarget " + id + ": '" + joints[static_cast<std::size_t>(j)] +
-                 "' is not a number");
+            fail("jointtarget " + id + ": '" + joints[static_cast<std::size_t>(j)] + "' is not a number");
           q[j] = deg_to_rad(deg);
         }
         for (const std::string& e : ext) {
@@ -244,8 +226,7 @@ RapidModuleFile read_rapid_module(const std::string& text, const std::string& na
       state = State::kAfterMain;
       continue;
     }
-    if (code.rfind("MoveAbsJ ", 0) != 0 || code.back() != ';')
-      fail("expected 'MoveAbsJ target, speed, zone, tool0;'");
+    if (code.rfind("MoveAbsJ ", 0) != 0 || code.back() != ';') fail("expected 'MoveAbsJ target, speed, zone, tool0;'");
     const std::vector<std::string> args = split(code.substr(9, code.size() - 10), ',');
     if (args.size() != 4) fail("expected 'MoveAbsJ target, speed, zone, tool0;'");
     std::string target = trim(args[0]);
@@ -259,9 +240,8 @@ RapidModuleFile read_rapid_module(const std::string& text, const std::string& na
     const std::string speed = trim(args[1]), zone = trim(args[2]);
     if (std::find(speeds.begin(), speeds.end(), speed) == speeds.end())
       fail("speed data '" + speed + "' is not declared");
-    const bool known_zone =
-        zone == "fine" || std::any_of(rapid_zones().begin(), rapid_zones().end(),
-                                      [&](const RapidZone& z) { return zone == z.name; });
+    const bool known_zone = zone == "fine" || std::any_of(rapid_zones().begin(), rapid_zones().end(),
+                                                          [&](const RapidZone& z) { return zone == z.name; });
     if (!known_zone) fail("unknown zone data '" + zone + "'");
     out.targets_rad.push_back(it->second);
     out.zones.push_back(zone);
@@ -269,8 +249,7 @@ RapidModuleFile read_rapid_module(const std::string& text, const std::string& na
   }
   if (state != State::kEnded) throw InputError(name + ": no ENDMODULE");
   if (out.targets_rad.empty()) throw InputError(name + ": PROC main() moves to no target");
-  if (out.zones.back() != "fine")
-    throw InputError(name + ": the last MoveAbsJ must end at a 'fine' point");
+  if (out.zones.back() != "fine") throw InputError(name + ": the last MoveAbsJ must end at a 'fine' point");
   return out;
 }
 

@@ -1,7 +1,7 @@
 #include "apfstar/io/report_file.hpp"
 
-#include <climits>
 #include <charconv>
+#include <climits>
 #include <cmath>
 #include <filesystem>
 #include <span>
@@ -63,8 +63,8 @@ std::vector<Joints> read_report(const std::string& text, const std::string& file
 
 }  // namespace
 
-nlohmann::json report_json(const Problem& problem, const PlanResult& result,
-                           const PathMetrics& metrics, const std::string& scenario_file) {
+nlohmann::json report_json(const Problem& problem, const PlanResult& result, const PathMetrics& metrics,
+                           const std::string& scenario_file) {
   nlohmann::json r;
   r["success"] = result.success() && metrics.collision_free;
   r["status"] = to_string(result.status);
@@ -135,12 +135,14 @@ nlohmann::json report_json(const Problem& problem, const PipelineResult& result,
 
 TimingSettings timing_settings_from_report(const nlohmann::json& report, const std::string& file) {
   if (!report.is_object() || !report.contains("trajectory") || !report["trajectory"].is_object()) {
-    throw InputError(file + ": no 'trajectory' object (the plan did not reach the goal, or the report "
+    throw InputError(file +
+                     ": no 'trajectory' object (the plan did not reach the goal, or the report "
                      "predates trajectories)");
   }
   const nlohmann::json& t = report["trajectory"];
   auto number = [&](const char* key, double lo, double hi) {
-    if (!t.contains(key) || !t[key].is_number()) throw InputError(file + ": trajectory." + key + ": missing or not a number");
+    if (!t.contains(key) || !t[key].is_number())
+      throw InputError(file + ": trajectory." + key + ": missing or not a number");
     const double v = t[key].get<double>();
     if (!(v >= lo && v <= hi)) {
       throw InputError(file + ": trajectory." + key + ": " + std::to_string(v) + " is outside [" + std::to_string(lo) +

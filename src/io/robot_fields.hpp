@@ -9,10 +9,10 @@ namespace apfstar::io {
 
 /// The joint rates robot files and URDF files may give (docs/file-formats.md): far beyond any
 /// arm's, yet bounded so that a trajectory's duration and its sample count stay finite.
-inline constexpr double kMinVelocityRadS = 0.01;        // 0.573 deg/s
-inline constexpr double kMaxVelocityRadS = 100.0;       // 5730 deg/s
-inline constexpr double kMinAccelerationRadS2 = 0.01;   // 0.573 deg/s^2
-inline constexpr double kMaxAccelerationRadS2 = 1000.0; // 57296 deg/s^2
+inline constexpr double kMinVelocityRadS = 0.01;         // 0.573 deg/s
+inline constexpr double kMaxVelocityRadS = 100.0;        // 5730 deg/s
+inline constexpr double kMinAccelerationRadS2 = 0.01;    // 0.573 deg/s^2
+inline constexpr double kMaxAccelerationRadS2 = 1000.0;  // 57296 deg/s^2
 
 /// A positive rate in degrees (degrees: true) or radians, per `per` ("/s" or "/s^2"), within
 /// [lo, hi] in radians; returns radians.

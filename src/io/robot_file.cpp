@@ -37,8 +37,8 @@ std::array<double, 2> limits(const Field& f) {
 
 /// A positive rate given in degrees (deg_key) or radians (rad_key), at most one of them, within
 /// [lo, hi] (rad/s or rad/s^2; docs/file-formats.md).
-double rate(const Field& f, const std::string& deg_key, const std::string& rad_key, double fallback,
-            double lo, double hi, const char* per) {
+double rate(const Field& f, const std::string& deg_key, const std::string& rad_key, double fallback, double lo,
+            double hi, const char* per) {
   if (f.has(deg_key) && f.has(rad_key)) f.fail("give either '" + rad_key + "' or '" + deg_key + "', not both");
   if (f.has(deg_key)) return io::rate_in_range(f[deg_key], true, lo, hi, per);
   if (f.has(rad_key)) return io::rate_in_range(f[rad_key], false, lo, hi, per);
@@ -65,9 +65,8 @@ Robot parse_robot(const std::string& text, const std::string& name) {
   }
   for (std::size_t i = 0; i < kDof; ++i) {
     const Field j = joints.at(i);
-    j.only_keys({"name", "d", "a", "alpha_deg", "alpha", "offset_deg", "offset", "limits_deg",
-                 "limits", "max_velocity_deg_s", "max_velocity", "max_acceleration_deg_s2",
-                 "max_acceleration"});
+    j.only_keys({"name", "d", "a", "alpha_deg", "alpha", "offset_deg", "offset", "limits_deg", "limits",
+                 "max_velocity_deg_s", "max_velocity", "max_acceleration_deg_s2", "max_acceleration"});
     DhJoint& out = r.joints[i];
     out.name = j.has("name") ? j["name"].text() : "joint_" + std::to_string(i + 1);
     out.d_m = j["d"].length_m();
@@ -77,8 +76,8 @@ Robot parse_robot(const std::string& text, const std::string& name) {
     const auto lim = limits(j);
     out.min_rad = lim[0];
     out.max_rad = lim[1];
-    out.max_velocity_rad_s = rate(j, "max_velocity_deg_s", "max_velocity", deg_to_rad(180.0),
-                                  io::kMinVelocityRadS, io::kMaxVelocityRadS, "/s");
+    out.max_velocity_rad_s = rate(j, "max_velocity_deg_s", "max_velocity", deg_to_rad(180.0), io::kMinVelocityRadS,
+                                  io::kMaxVelocityRadS, "/s");
     out.max_acceleration_rad_s2 = rate(j, "max_acceleration_deg_s2", "max_acceleration", deg_to_rad(720.0),
                                        io::kMinAccelerationRadS2, io::kMaxAccelerationRadS2, "/s^2");
   }

@@ -46,8 +46,7 @@ ConfigSpec config(const Field& f) {
       if (std::fabs(q.norm() - 1.0) > kQuaternionUnitTolerance) {
         std::ostringstream m;
         m.precision(9);
-        m << "the quaternion [w, x, y, z] has length " << q.norm()
-          << ", not 1: give a unit quaternion (within 1e-6)";
+        m << "the quaternion [w, x, y, z] has length " << q.norm() << ", not 1: give a unit quaternion (within 1e-6)";
         o.fail(m.str());
       }
       c.orientation = Eigen::Quaterniond(q[0], q[1], q[2], q[3]).normalized();
@@ -65,8 +64,8 @@ Sphere obstacle(const Field& f) {
     const Box box{b["min"].point_m(), b["max"].point_m()};
     for (int a = 0; a < 3; ++a) {
       if (box.min_m[a] > box.max_m[a]) {
-        b.fail(std::string("min > max on the ") + "xyz"[a] + " axis (" + std::to_string(box.min_m[a]) +
-               " > " + std::to_string(box.max_m[a]) + ")");
+        b.fail(std::string("min > max on the ") + "xyz"[a] + " axis (" + std::to_string(box.min_m[a]) + " > " +
+               std::to_string(box.max_m[a]) + ")");
       }
     }
     const Sphere s = bounding_sphere(box);
@@ -170,7 +169,8 @@ void planner(const Field& f, PlannerSettings& s) {
     const std::string key = f.key_text(kv.first);
     const SettingKey* k = find_key(key);
     const Field child(f.file(), f.path() + "." + key, kv.second);
-    if (!k) Field(f.file(), f.path() + "." + key, kv.first).fail("unknown key '" + key + "' (allowed: " + known_keys() + ")");
+    if (!k)
+      Field(f.file(), f.path() + "." + key, kv.first).fail("unknown key '" + key + "' (allowed: " + known_keys() + ")");
     apply_setting(s, *k, child);
   }
 }
@@ -179,8 +179,8 @@ Scenario parse_scenario(const std::string& text, const std::string& name, const 
 
 }  // namespace
 
-void apply_planner_setting(PlannerSettings& settings, const std::string& key,
-                           const std::string& value, const std::string& where) {
+void apply_planner_setting(PlannerSettings& settings, const std::string& key, const std::string& value,
+                           const std::string& where) {
   const SettingKey* k = find_key(key);
   if (!k) throw InputError(where + ": unknown planner setting '" + key + "' (known: " + known_keys() + ")");
   YAML::Node n(value);
@@ -262,8 +262,6 @@ Scenario parse_scenario(const std::string& text, const std::string& name, const 
 }
 }  // namespace
 
-Scenario load_scenario(const std::string& file) {
-  return parse_scenario_text(io::read_text_file(file), file);
-}
+Scenario load_scenario(const std::string& file) { return parse_scenario_text(io::read_text_file(file), file); }
 
 }  // namespace apfstar

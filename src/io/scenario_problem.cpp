@@ -18,9 +18,8 @@ std::string fmt(double v) {
 
 std::string describe_joints_outside(const Robot& robot, const Joints& q, int i) {
   const DhJoint& j = robot.joints[i];
-  return "joint " + std::to_string(i + 1) + " = " + fmt(rad_to_deg(q[i])) +
-         " deg is outside its limits [" + fmt(rad_to_deg(j.min_rad)) + ", " +
-         fmt(rad_to_deg(j.max_rad)) + "] deg";
+  return "joint " + std::to_string(i + 1) + " = " + fmt(rad_to_deg(q[i])) + " deg is outside its limits [" +
+         fmt(rad_to_deg(j.min_rad)) + ", " + fmt(rad_to_deg(j.max_rad)) + "] deg";
 }
 
 std::string collision_text(const CollisionModel& model, const ClosestPair& p) {
@@ -45,8 +44,7 @@ std::vector<Joints> candidates(const Robot& robot, const ConfigSpec& spec, const
   return sols;
 }
 
-Joints pick(const CollisionModel& model, const ConfigSpec& spec, const Joints& reference,
-            const char* what) {
+Joints pick(const CollisionModel& model, const ConfigSpec& spec, const Joints& reference, const char* what) {
   const Robot& robot = model.robot();
   const std::vector<Joints> sols = candidates(robot, spec, reference);
   for (const Joints& q : sols) {
@@ -54,10 +52,12 @@ Joints pick(const CollisionModel& model, const ConfigSpec& spec, const Joints& r
   }
   const Joints& q = sols.front();
   const int out = robot.first_joint_outside_limits(q, 1e-12);
-  if (out >= 0) throw InputError(spec.where + ": the " + std::string(what) + " " + describe_joints_outside(robot, q, out));
-  const std::string more = sols.size() > 1 ? " (and in every other IK solution, " + std::to_string(sols.size() - 1) + " more)" : "";
-  throw InputError(spec.where + ": the " + std::string(what) + " configuration is in collision: " +
-                   collision_text(model, model.closest(q)) + more);
+  if (out >= 0)
+    throw InputError(spec.where + ": the " + std::string(what) + " " + describe_joints_outside(robot, q, out));
+  const std::string more =
+      sols.size() > 1 ? " (and in every other IK solution, " + std::to_string(sols.size() - 1) + " more)" : "";
+  throw InputError(spec.where + ": the " + std::string(what) +
+                   " configuration is in collision: " + collision_text(model, model.closest(q)) + more);
 }
 
 }  // namespace
@@ -70,8 +70,8 @@ Problem resolve_problem(const Scenario& scenario) {
   for (std::size_t i = 0; i < scenario.obstacles.size(); ++i) {
     const double d = capsule_sphere_distance_m(column, scenario.obstacles[i]);
     if (d <= 0.0) {
-      throw InputError(scenario.obstacle_where[i] + ": the obstacle intersects the robot's base column (by " +
-                       fmt(-d) + " m)");
+      throw InputError(scenario.obstacle_where[i] + ": the obstacle intersects the robot's base column (by " + fmt(-d) +
+                       " m)");
     }
   }
   Problem p;

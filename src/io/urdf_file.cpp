@@ -70,9 +70,7 @@ struct Reporter {
   }
 };
 
-bool finite3(double x, double y, double z) {
-  return std::isfinite(x) && std::isfinite(y) && std::isfinite(z);
-}
+bool finite3(double x, double y, double z) { return std::isfinite(x) && std::isfinite(y) && std::isfinite(z); }
 
 Frame pose_frame(const urdf::Pose& pose, const Reporter& report, const std::string& element) {
   const urdf::Vector3& p = pose.position;
@@ -91,9 +89,7 @@ Frame pose_frame(const urdf::Pose& pose, const Reporter& report, const std::stri
   return f;
 }
 
-Frame compose(const Frame& a, const Frame& b) {
-  return {a.rotation * b.rotation, a.apply(b.origin_m)};
-}
+Frame compose(const Frame& a, const Frame& b) { return {a.rotation * b.rotation, a.apply(b.origin_m)}; }
 
 Frame inverse(const Frame& f) {
   const Mat3 back = f.rotation.transpose();
@@ -124,8 +120,8 @@ struct Placed {
 };
 
 /// Reads joint `j` (revolute) into the chain's slot and the robot's limits.
-void read_revolute(const urdf::Joint& j, const Frame& origin, const Reporter& report,
-                   ChainJoint& out, DhJoint& limits) {
+void read_revolute(const urdf::Joint& j, const Frame& origin, const Reporter& report, ChainJoint& out,
+                   DhJoint& limits) {
   const std::string element = "joint '" + j.name + "'";
   const urdf::Vector3& a = j.axis;
   if (!finite3(a.x, a.y, a.z)) report.fail(element + " <axis>", "xyz is not three finite numbers");
@@ -146,8 +142,8 @@ void read_revolute(const urdf::Joint& j, const Frame& origin, const Reporter& re
   }
   if (l.velocity < io::kMinVelocityRadS || l.velocity > io::kMaxVelocityRadS) {
     std::ostringstream m;
-    m << "velocity must be between " << io::kMinVelocityRadS << " and " << io::kMaxVelocityRadS
-      << " rad/s, got " << l.velocity;
+    m << "velocity must be between " << io::kMinVelocityRadS << " and " << io::kMaxVelocityRadS << " rad/s, got "
+      << l.velocity;
     report.fail(element + " <limit>", m.str());
   }
   out.origin = origin;
@@ -159,8 +155,8 @@ void read_revolute(const urdf::Joint& j, const Frame& origin, const Reporter& re
 }
 
 /// Capsules from the <collision> cylinders and spheres, in the robot's frames.
-void read_collision(const std::vector<Placed>& chain, const Frame& tip, const Reporter& report,
-                    bool need_moving, bool need_base, Robot& r) {
+void read_collision(const std::vector<Placed>& chain, const Frame& tip, const Reporter& report, bool need_moving,
+                    bool need_base, Robot& r) {
   std::vector<LinkCapsule> base;
   std::map<std::string, int> names;
   for (const Placed& p : chain) {
@@ -185,8 +181,7 @@ void read_collision(const std::vector<Placed>& chain, const Frame& tip, const Re
       } else if (c.geometry->type == urdf::Geometry::SPHERE) {
         radius = static_cast<const urdf::Sphere&>(*c.geometry).radius;
       } else {
-        report.fail(element, std::string("a ") +
-                                 (c.geometry->type == urdf::Geometry::BOX ? "box" : "mesh") +
+        report.fail(element, std::string("a ") + (c.geometry->type == urdf::Geometry::BOX ? "box" : "mesh") +
                                  " cannot be a capsule: use cylinders or spheres, or give the "
                                  "capsules in the collision YAML beside the URDF");
       }
@@ -196,8 +191,8 @@ void read_collision(const std::vector<Placed>& chain, const Frame& tip, const Re
       // URDF cylinders run along the collision frame's z, centred on its origin; the capsule
       // over the same segment contains the cylinder.
       const Vec3 along = local.rotation.col(2) * half;
-      LinkCapsule cap{c.name.empty() ? p.link->name : c.name, p.frame, local.origin_m - along,
-                      local.origin_m + along, radius};
+      LinkCapsule cap{c.name.empty() ? p.link->name : c.name, p.frame, local.origin_m - along, local.origin_m + along,
+                      radius};
       if (p.frame == 0) {
         base.push_back(cap);
         continue;
@@ -258,8 +253,7 @@ void reject_cycles(const std::string& xml, const Reporter& report) {
   const TiXmlElement* robot = doc.Error() ? nullptr : doc.FirstChildElement("robot");
   if (!robot) return;                                                    // urdfdom says why
   std::map<std::string, std::pair<std::string, std::string>> parent_of;  // child: parent, joint
-  for (const TiXmlElement* j = robot->FirstChildElement("joint"); j;
-       j = j->NextSiblingElement("joint")) {
+  for (const TiXmlElement* j = robot->FirstChildElement("joint"); j; j = j->NextSiblingElement("joint")) {
     const TiXmlElement* parent = j->FirstChildElement("parent");
     const TiXmlElement* child = j->FirstChildElement("child");
     const char* joint = j->Attribute("name");
@@ -268,9 +262,8 @@ void reject_cycles(const std::string& xml, const Reporter& report) {
     if (!joint || !parent_link || !child_link) continue;  // urdfdom names the joint
     const auto [at, fresh] = parent_of.emplace(child_link, std::make_pair(parent_link, joint));
     if (!fresh) {
-      report.fail("joint '" + std::string(joint) + "'",
-                  "link '" + at->first + "' is already the child of joint '" + at->second.second +
-                      "'; a link has one parent");
+      report.fail("joint '" + std::string(joint) + "'", "link '" + at->first + "' is already the child of joint '" +
+                                                            at->second.second + "'; a link has one parent");
     }
   }
   for (const auto& [child, parent] : parent_of) {
@@ -300,8 +293,8 @@ struct CutTies {
   }
 };
 
-Robot parse(const std::string& xml, const std::string& name,
-            const std::optional<std::string>& collision_yaml, const std::string& collision_name) {
+Robot parse(const std::string& xml, const std::string& name, const std::optional<std::string>& collision_yaml,
+            const std::string& collision_name) {
   const Reporter report{name};
   require_utf8(xml, report);
   reject_cycles(xml, report);
@@ -319,14 +312,12 @@ Robot parse(const std::string& xml, const std::string& name,
   urdf::LinkConstSharedPtr link = root;
   while (!link->child_joints.empty()) {
     if (link->child_joints.size() > 1) {
-      report.fail("link '" + link->name + "'",
-                  "branches into joints '" + link->child_joints[0]->name + "' and '" +
-                      link->child_joints[1]->name + "'; apfstar reads a serial chain");
+      report.fail("link '" + link->name + "'", "branches into joints '" + link->child_joints[0]->name + "' and '" +
+                                                   link->child_joints[1]->name + "'; apfstar reads a serial chain");
     }
     const urdf::Joint& j = *link->child_joints[0];
     const std::string element = "joint '" + j.name + "'";
-    const Frame origin =
-        pose_frame(j.parent_to_joint_origin_transform, report, element + " <origin>");
+    const Frame origin = pose_frame(j.parent_to_joint_origin_transform, report, element + " <origin>");
     if (j.type == urdf::Joint::FIXED) {
       here = compose(here, origin);  // folded into the next joint (or the tip)
     } else if (j.type == urdf::Joint::REVOLUTE) {
@@ -347,9 +338,8 @@ Robot parse(const std::string& xml, const std::string& name,
     placed.push_back({link, revolute, here});
   }
   if (revolute != kDof) {
-    report.fail("<robot>", "the chain from link '" + root->name + "' to link '" + link->name +
-                               "' has " + std::to_string(revolute) +
-                               " revolute joints; apfstar needs six");
+    report.fail("<robot>", "the chain from link '" + root->name + "' to link '" + link->name + "' has " +
+                               std::to_string(revolute) + " revolute joints; apfstar needs six");
   }
   chain.tip = here;
   r.chain = chain;
@@ -359,8 +349,7 @@ Robot parse(const std::string& xml, const std::string& name,
   std::optional<io::Field> yaml;
   if (collision_yaml) {
     yaml = io::parse_yaml_text(*collision_yaml, collision_name);
-    yaml->only_keys({"capsules", "base_column", "self_collision", "max_acceleration_deg_s2",
-                     "max_acceleration"});
+    yaml->only_keys({"capsules", "base_column", "self_collision", "max_acceleration_deg_s2", "max_acceleration"});
     yaml_capsules = yaml->has("capsules");
     yaml_base = yaml->has("base_column");
     yaml_pairs = yaml->has("self_collision");
@@ -371,8 +360,7 @@ Robot parse(const std::string& xml, const std::string& name,
     if (yaml_capsules) io::read_capsules((*yaml)["capsules"], r);
     if (yaml_base) r.base_column = io::read_base_column((*yaml)["base_column"]);
     const bool deg = yaml->has("max_acceleration_deg_s2"), rad = yaml->has("max_acceleration");
-    if (deg && rad)
-      yaml->fail("give either 'max_acceleration' or 'max_acceleration_deg_s2', not both");
+    if (deg && rad) yaml->fail("give either 'max_acceleration' or 'max_acceleration_deg_s2', not both");
     if (deg || rad) {
       const io::Field f = (*yaml)[deg ? "max_acceleration_deg_s2" : "max_acceleration"];
       const std::vector<double> v = f.numbers(kDof);
@@ -385,8 +373,7 @@ Robot parse(const std::string& xml, const std::string& name,
     if (yaml_pairs) io::read_self_collision((*yaml)["self_collision"], r);
   }
   if (static_cast<int>(r.capsules.size()) > kMaxCapsules - 2) {
-    report.fail("<robot>", std::to_string(r.capsules.size()) +
-                               " collision capsules; apfstar holds " +
+    report.fail("<robot>", std::to_string(r.capsules.size()) + " collision capsules; apfstar holds " +
                                std::to_string(kMaxCapsules - 2));
   }
   return r;
@@ -404,11 +391,9 @@ std::string urdf_collision_file(const std::string& urdf_file) {
   return stem + ".collision.yaml";
 }
 
-Robot parse_urdf_text(const std::string& xml, const std::string& name,
-                      const std::optional<std::string>& collision_yaml,
+Robot parse_urdf_text(const std::string& xml, const std::string& name, const std::optional<std::string>& collision_yaml,
                       const std::string& collision_name) {
-  return io::guard_yaml(collision_name,
-                        [&] { return parse(xml, name, collision_yaml, collision_name); });
+  return io::guard_yaml(collision_name, [&] { return parse(xml, name, collision_yaml, collision_name); });
 }
 
 Robot load_urdf_file(const std::string& file) {

@@ -84,8 +84,8 @@ double Field::number() const {
     fail(too_small);
   } catch (const std::exception&) {
     // YAML spellings of infinity and NaN are rejected below with a clearer reason.
-    if (s == ".nan" || s == ".NaN" || s == ".NAN" || s == ".inf" || s == "-.inf" || s == ".Inf" ||
-        s == "-.Inf" || s == "+.inf") {
+    if (s == ".nan" || s == ".NaN" || s == ".NAN" || s == ".inf" || s == "-.inf" || s == ".Inf" || s == "-.Inf" ||
+        s == "+.inf") {
       fail("'" + s + "' is not a finite number");
     }
     fail("'" + s + "' is not a number");
@@ -132,8 +132,8 @@ int Field::integer(int min_value, int max_value) const {
   const double v = number();
   if (v != std::floor(v)) fail("expected a whole number, got " + node_.Scalar());
   if (v < min_value || v > max_value) {
-    fail("must be between " + std::to_string(min_value) + " and " + std::to_string(max_value) +
-         ", got " + node_.Scalar());
+    fail("must be between " + std::to_string(min_value) + " and " + std::to_string(max_value) + ", got " +
+         node_.Scalar());
   }
   return static_cast<int>(v);
 }
@@ -154,8 +154,7 @@ std::string Field::text() const {
 std::vector<double> Field::numbers(std::size_t expected_count) const {
   if (!node_.IsSequence()) fail("expected a list of " + std::to_string(expected_count) + " numbers");
   if (node_.size() != expected_count) {
-    fail("expected " + std::to_string(expected_count) + " numbers, got " +
-         std::to_string(node_.size()));
+    fail("expected " + std::to_string(expected_count) + " numbers, got " + std::to_string(node_.size()));
   }
   std::vector<double> out;
   out.reserve(expected_count);
@@ -338,15 +337,13 @@ nlohmann::json parse_json_unique_keys(const std::string& text, const std::string
 
 Field parse_yaml_text(const std::string& text, const std::string& name) {
   if (text.size() > kMaxYamlBytes) {
-    throw InputError(name + ": " + mib(text.size()) + " of YAML or JSON, more than the limit of " +
-                     mib(kMaxYamlBytes));
+    throw InputError(name + ": " + mib(text.size()) + " of YAML or JSON, more than the limit of " + mib(kMaxYamlBytes));
   }
   YAML::Node root;
   try {
     root = YAML::Load(text);
   } catch (const YAML::Exception& e) {
-    throw InputError(name + ": not valid YAML or JSON (line " + std::to_string(e.mark.line + 1) +
-                     "): " + e.msg);
+    throw InputError(name + ": not valid YAML or JSON (line " + std::to_string(e.mark.line + 1) + "): " + e.msg);
   }
   Field f(name, "", root);
   if (!root.IsMap()) f.fail("expected a mapping at the top level");
@@ -362,16 +359,15 @@ std::string read_text_file(const std::string& file) {
   // Refuse absurd sizes before reading (bounded memory); a pipe or device reports no size.
   const std::uintmax_t size = std::filesystem::file_size(file, ec);
   if (!ec && size > kMaxInputFileBytes) {
-    throw InputError(file + ": the file is " + mib(size) + ", more than the limit of " +
-                     mib(kMaxInputFileBytes) + " for an input file");
+    throw InputError(file + ": the file is " + mib(size) + ", more than the limit of " + mib(kMaxInputFileBytes) +
+                     " for an input file");
   }
   std::string text;
   char buf[1 << 16];
   while (in.read(buf, sizeof buf) || in.gcount() > 0) {
     text.append(buf, static_cast<std::size_t>(in.gcount()));
     if (text.size() > kMaxInputFileBytes) {
-      throw InputError(file + ": more than the limit of " + mib(kMaxInputFileBytes) +
-                       " for an input file");
+      throw InputError(file + ": more than the limit of " + mib(kMaxInputFileBytes) + " for an input file");
     }
   }
   if (in.bad()) throw InputError(file + ": error while reading the file");

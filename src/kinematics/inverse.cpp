@@ -25,7 +25,6 @@
 #include <limits>
 #include <optional>
 
-
 namespace apfstar {
 
 namespace {
@@ -70,8 +69,8 @@ inline double fast_atan2(double y, double x) {
   const double c = 0.125 * k;
   const double u = (t - c) / (1.0 + c * t);
   const double z = u * u, z2 = z * z, z4 = z2 * z2;
-  const double p = ((-1.0 / 3.0 + z * (1.0 / 5.0)) + z2 * (-1.0 / 7.0 + z * (1.0 / 9.0))) +
-                   z4 * (-1.0 / 11.0 + z * (1.0 / 13.0));
+  const double p =
+      ((-1.0 / 3.0 + z * (1.0 / 5.0)) + z2 * (-1.0 / 7.0 + z * (1.0 / 9.0))) + z4 * (-1.0 / 11.0 + z * (1.0 / 13.0));
   const double r = kHi[k] + (kLo[k] + (u + u * z * p));  // atan(lo / hi), [0, pi/4]
   const int swapped = ay > ax;
   const double w = kHalfPiHi[swapped] + (kHalfPiLo[swapped] + kSign[swapped] * r);  // [0, pi/2]
@@ -135,8 +134,8 @@ std::optional<ClosedFormIk> ClosedFormIk::create(const Robot& robot) {
   ik.a2_ = j[1].a_m;
   if (std::fabs(ik.a2_) < 1e-9 || ik.forearm_ < 1e-9) return std::nullopt;
   for (int i = 0; i < kDof; ++i) {
-    if (!std::isfinite(j[i].min_rad) || !std::isfinite(j[i].max_rad) ||
-        !std::isfinite(j[i].offset_rad) || j[i].min_rad > j[i].max_rad) {
+    if (!std::isfinite(j[i].min_rad) || !std::isfinite(j[i].max_rad) || !std::isfinite(j[i].offset_rad) ||
+        j[i].min_rad > j[i].max_rad) {
       return std::nullopt;
     }
     ik.lo_[i] = j[i].min_rad;
@@ -159,9 +158,7 @@ std::optional<ClosedFormIk> ClosedFormIk::create(const Robot& robot) {
   return ik;
 }
 
-void ClosedFormIk::solve(const Frame& flange_pose, IkSolutionSet& out) const {
-  solve(flange_pose, out, 0.0, 0.0);
-}
+void ClosedFormIk::solve(const Frame& flange_pose, IkSolutionSet& out) const { solve(flange_pose, out, 0.0, 0.0); }
 
 void ClosedFormIk::emit(const double (&theta)[kDof], IkSolutionSet& out) const {
   constexpr int kMaxCopies = 8;
@@ -197,8 +194,7 @@ void ClosedFormIk::emit(const double (&theta)[kDof], IkSolutionSet& out) const {
   }
 }
 
-void ClosedFormIk::solve(const Frame& flange_pose, IkSolutionSet& out, double singular_q1,
-                         double singular_q4) const {
+void ClosedFormIk::solve(const Frame& flange_pose, IkSolutionSet& out, double singular_q1, double singular_q4) const {
   out.count = 0;
   out.truncated = false;
   const Mat3& r06 = flange_pose.rotation;

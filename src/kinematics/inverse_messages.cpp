@@ -32,9 +32,7 @@ std::string point_text(const Vec3& p) {
 }
 
 /// The rotation angle between two orientations, in radians.
-double rotation_between(const Mat3& a, const Mat3& b) {
-  return Eigen::AngleAxisd(Mat3(a.transpose() * b)).angle();
-}
+double rotation_between(const Mat3& a, const Mat3& b) { return Eigen::AngleAxisd(Mat3(a.transpose() * b)).angle(); }
 
 }  // namespace
 

@@ -1,9 +1,8 @@
 #include "apfstar/kinematics/inverse_numeric.hpp"
 
+#include <Eigen/Cholesky>
 #include <algorithm>
 #include <cmath>
-
-#include <Eigen/Cholesky>
 
 #include "apfstar/kinematics/jacobian.hpp"
 
@@ -107,8 +106,7 @@ std::optional<Joints> solve_numeric(const Robot& robot, const Frame& target, con
   if (!seed.allFinite() || !target.origin_m.allFinite() || !target.rotation.allFinite()) {
     return std::nullopt;
   }
-  Solver s{settings, target, ForwardKinematics(robot), robot.lower_limits(),
-           robot.upper_limits(), {}};
+  Solver s{settings, target, ForwardKinematics(robot), robot.lower_limits(), robot.upper_limits(), {}};
   Joints q = s.clamp(seed);
   Vec6 e = s.error(q);
   double lambda = std::clamp(settings.damping, kMinDamping, kMaxDamping);

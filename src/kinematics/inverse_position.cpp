@@ -60,8 +60,7 @@ std::array<Vec3, N> fibonacci_sphere() {
 
 const std::vector<Vec3>& coarse_directions() {
   static const std::vector<Vec3> dirs = [] {
-    std::vector<Vec3> d = {Vec3::UnitX(), -Vec3::UnitX(), Vec3::UnitY(),
-                           -Vec3::UnitY(), Vec3::UnitZ(), -Vec3::UnitZ()};
+    std::vector<Vec3> d = {Vec3::UnitX(), -Vec3::UnitX(), Vec3::UnitY(), -Vec3::UnitY(), Vec3::UnitZ(), -Vec3::UnitZ()};
     for (const Vec3& v : fibonacci_sphere<64>()) d.push_back(v);
     return d;
   }();
@@ -87,9 +86,7 @@ ReachBounds reach_bounds(const Robot& robot, const Vec3& p) {
   const double dz = j[1].d_m + j[2].d_m;
   const double flange = std::hypot(j[5].d_m, j[5].a_m);  // wrist centre to flange
   b.reach = std::hypot(std::fabs(j[1].a_m) + forearm, dz) + flange;
-  b.inner = std::fabs(j[0].a_m) < 1e-12
-                ? std::max(0.0, std::hypot(std::fabs(j[1].a_m) - forearm, dz) - flange)
-                : 0.0;
+  b.inner = std::fabs(j[0].a_m) < 1e-12 ? std::max(0.0, std::hypot(std::fabs(j[1].a_m) - forearm, dz) - flange) : 0.0;
   return b;
 }
 
@@ -99,15 +96,13 @@ namespace {
 
 /// The closed-form solutions, over a set of flange directions (the reference orientation
 /// turned onto each by the shortest rotation), closest to the reference: that solution's pose.
-std::optional<Frame> sweep_directions(const ClosedFormIk& ik, const std::vector<Vec3>& dirs,
-                                      const Frame& ref_pose, const Vec3& position,
-                                      const Joints& reference) {
+std::optional<Frame> sweep_directions(const ClosedFormIk& ik, const std::vector<Vec3>& dirs, const Frame& ref_pose,
+                                      const Vec3& position, const Joints& reference) {
   IkSolutionSet set;
   std::optional<Frame> best_pose;
   double best_d2 = 0;
   for (const Vec3& dir : dirs) {
-    const Mat3 onto =
-        Eigen::Quaterniond::FromTwoVectors(ref_pose.rotation.col(2), dir).toRotationMatrix();
+    const Mat3 onto = Eigen::Quaterniond::FromTwoVectors(ref_pose.rotation.col(2), dir).toRotationMatrix();
     const Frame pose{onto * ref_pose.rotation, position};
     ik.solve(pose, set, reference[0], reference[3]);
     for (int k = 0; k < set.count; ++k) {
@@ -122,17 +117,14 @@ std::optional<Frame> sweep_directions(const ClosedFormIk& ik, const std::vector<
 }
 
 /// The final guarantee of solve_position: within the limits and on the position.
-void keep_exact(const Robot& robot, const ForwardKinematics& fk, const Vec3& position,
-                std::vector<Joints>& qs) {
-  std::erase_if(qs, [&](const Joints& q) {
-    return !robot.within_limits(q) || (fk.flange_position(q) - position).norm() > 1e-9;
-  });
+void keep_exact(const Robot& robot, const ForwardKinematics& fk, const Vec3& position, std::vector<Joints>& qs) {
+  std::erase_if(
+      qs, [&](const Joints& q) { return !robot.within_limits(q) || (fk.flange_position(q) - position).norm() > 1e-9; });
 }
 
 }  // namespace
 
-std::vector<Joints> solve_pose(const Robot& robot, const Frame& flange_pose,
-                               const Joints& reference) {
+std::vector<Joints> solve_pose(const Robot& robot, const Frame& flange_pose, const Joints& reference) {
   if (const auto ik = ClosedFormIk::create(robot)) {
     IkSolutionSet set;
     ik->solve(flange_pose, set, reference[0], reference[3]);
@@ -147,8 +139,7 @@ std::vector<Joints> solve_pose(const Robot& robot, const Frame& flange_pose,
   return {};
 }
 
-std::vector<Joints> solve_position(const Robot& robot, const Vec3& position_m,
-                                   const Joints& reference) {
+std::vector<Joints> solve_position(const Robot& robot, const Vec3& position_m, const Joints& reference) {
   std::vector<Joints> result;
   if (!position_m.allFinite() || !reference.allFinite()) return result;
   const ForwardKinematics fk(robot);

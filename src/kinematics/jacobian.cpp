@@ -13,8 +13,7 @@ Jacobian6 flange_jacobian(const ForwardKinematics& fk, const FrameSet& frames) {
   return j;
 }
 
-PositionJacobian point_jacobian(const ForwardKinematics& fk, const FrameSet& frames, int link,
-                                const Vec3& point_m) {
+PositionJacobian point_jacobian(const ForwardKinematics& fk, const FrameSet& frames, int link, const Vec3& point_m) {
   PositionJacobian j = PositionJacobian::Zero();
   for (int i = 0; i < link && i < kDof; ++i) {
     const JointAxis a = fk.joint_axis(frames, i);

@@ -15,8 +15,7 @@ WorkspaceBounds sample_workspace(const Robot& robot, std::int64_t samples, std::
   const Joints lo = robot.lower_limits();
   const Joints span = robot.upper_limits() - lo;
   // Joint 1's child origin: a fixed point (joint 1 turns about it); for DH at height d1.
-  const Vec3 shoulder =
-      robot.chain ? robot.chain->joints[0].origin.origin_m : Vec3(0, 0, robot.joints[0].d_m);
+  const Vec3 shoulder = robot.chain ? robot.chain->joints[0].origin.origin_m : Vec3(0, 0, robot.joints[0].d_m);
   std::mt19937_64 rng(seed);
   WorkspaceBounds b;
   // Blocks of configurations through the batch FK (vectorized; the same positions as one by one).

@@ -25,9 +25,9 @@ TimingSettings timing_settings(const PlannerSettings& settings, double clearance
 
 void check_trajectory_size(const Problem& problem) {
   const TrajectorySettings& t = problem.settings.trajectory;
-  check_trajectory_samples(min_duration_s(joint_limits(problem.model->robot(), t.speed_scale), problem.start,
-                                          problem.goal),
-                           t.sample_rate_hz, /*at_least=*/true);
+  check_trajectory_samples(
+      min_duration_s(joint_limits(problem.model->robot(), t.speed_scale), problem.start, problem.goal),
+      t.sample_rate_hz, /*at_least=*/true);
 }
 
 PipelineResult run_pipeline(const Problem& problem, const PipelineOptions& options) {

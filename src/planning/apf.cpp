@@ -43,7 +43,8 @@ GoalConnectRule goal_connect_rule(const PlannerSettings& s) {
 
 LocalMinimumRule local_minimum_rule(const PlannerSettings& s) {
   LocalMinimumRule r;
-  r.window = static_cast<int>(std::clamp<std::int64_t>(s.descent.local_minimum_window, 2, LocalMinimumRule::kMaxWindow));
+  r.window =
+      static_cast<int>(std::clamp<std::int64_t>(s.descent.local_minimum_window, 2, LocalMinimumRule::kMaxWindow));
   r.progress = s.descent.local_minimum_progress;
   r.decrease = s.descent.local_minimum_decrease;
   return r;
@@ -98,16 +99,15 @@ PlanResult plan_apf(const Problem& problem) {
     const Joints next = limited_step(model.robot(), q, tau, step);
     if (next == q) {
       r.local_minima = 1;
-      return stop(PlanStatus::kLocalMinimum,
-                  "stopped where the forces balance " + detail::where_text(budget.iterations(), error) +
-                      " (zero force, or every moving joint at a limit)");
+      return stop(PlanStatus::kLocalMinimum, "stopped where the forces balance " +
+                                                 detail::where_text(budget.iterations(), error) +
+                                                 " (zero force, or every moving joint at a limit)");
     }
     const SegmentCheck check = check_segment(model, q, next, motion);
     if (!check.collision_free) {
-      return stop(PlanStatus::kBlocked,
-                  "blocked " + detail::where_text(budget.iterations(), error) + ": the next step would bring " +
-                      model.describe(check.stop_pair) +
-                      " into contact (classical APF repels the end effector only)");
+      return stop(PlanStatus::kBlocked, "blocked " + detail::where_text(budget.iterations(), error) +
+                                            ": the next step would bring " + model.describe(check.stop_pair) +
+                                            " into contact (classical APF repels the end effector only)");
     }
     q = next;
     r.path.push_back(q);

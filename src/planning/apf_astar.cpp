@@ -188,7 +188,9 @@ PlanResult plan_apf_astar(const Problem& problem) {
     detail::finish(r, budget);
     return r;
   };
-  auto where = [&] { return detail::where_text(budget.iterations(), detail::target_distance_m(problem, r.path.back())); };
+  auto where = [&] {
+    return detail::where_text(budget.iterations(), detail::target_distance_m(problem, r.path.back()));
+  };
   auto escape_summary = [&] {
     return "the A* escape toward " + std::to_string(targets_tried) + " virtual target" +
            (targets_tried == 1 ? "" : "s");
@@ -217,8 +219,8 @@ PlanResult plan_apf_astar(const Problem& problem) {
                                        : "stopped in a local minimum ";
     int m = memory.find_minimum(stuck, tabu);
     if (m < 0) {
-      memory.minima.push_back({stuck, apf.potential().value(stuck),
-                               virtual_target_candidates(problem, apf.potential(), stuck, rng)});
+      memory.minima.push_back(
+          {stuck, apf.potential().value(stuck), virtual_target_candidates(problem, apf.potential(), stuck, rng)});
       m = static_cast<int>(memory.minima.size()) - 1;
     }
     bool escaped = false;
@@ -233,8 +235,8 @@ PlanResult plan_apf_astar(const Problem& problem) {
         target = problem.goal;
         a.max_expansions = budget.remaining();
       } else {
-        return done(PlanStatus::kLocalMinimum, stuck_text + where() + "; " + escape_summary() +
-                                                   " found no way out (" + last_failure + ")");
+        return done(PlanStatus::kLocalMinimum,
+                    stuck_text + where() + "; " + escape_summary() + " found no way out (" + last_failure + ")");
       }
       ++targets_tried;
       const AStarOutcome o = astar.search(stuck, target, a, budget, r.path);
@@ -243,8 +245,7 @@ PlanResult plan_apf_astar(const Problem& problem) {
           escaped = true;
           break;
         case AStarOutcome::Status::kBudget:
-          return done(detail::budget_status(budget), stuck_text + where() + "; " + escape_summary() +
-                                                         " ran out of " +
+          return done(detail::budget_status(budget), stuck_text + where() + "; " + escape_summary() + " ran out of " +
                                                          (budget.time_spent() ? "time" : "iterations"));
         case AStarOutcome::Status::kExhausted:
           last_failure = "the last target was unreachable on the lattice";
@@ -254,8 +255,7 @@ PlanResult plan_apf_astar(const Problem& problem) {
           last_failure = "the last search ran out of expansions";
           memory.failed_targets.push_back(target);
           if (budget.exhausted()) {
-            return done(detail::budget_status(budget), stuck_text + where() + "; " + escape_summary() +
-                                                           " ran out of " +
+            return done(detail::budget_status(budget), stuck_text + where() + "; " + escape_summary() + " ran out of " +
                                                            (budget.time_spent() ? "time" : "iterations"));
           }
           break;

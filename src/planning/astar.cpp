@@ -91,8 +91,8 @@ void JointAStar::append_path_to_nearest(std::vector<Joints>& path) const {
   if (!nodes_.empty()) append_chain(nearest_node_, path);
 }
 
-AStarOutcome JointAStar::search(const Joints& from, const Joints& target, const AStarSettings& s,
-                                PlanBudget& budget, std::vector<Joints>& path) {
+AStarOutcome JointAStar::search(const Joints& from, const Joints& target, const AStarSettings& s, PlanBudget& budget,
+                                std::vector<Joints>& path) {
   const CollisionModel& model = *model_;
   const Robot& robot = model.robot();
   const Joints lo = robot.lower_limits();
@@ -189,8 +189,7 @@ AStarOutcome JointAStar::search(const Joints& from, const Joints& target, const 
     if (since_try < std::numeric_limits<std::int64_t>::max()) ++since_try;
     if (try_now || h <= one_step) {
       const double to_target = (target - q).norm();
-      if ((try_now || g + to_target < goal_g) &&
-          check_segment(model, q, target, s.motion).collision_free) {
+      if ((try_now || g + to_target < goal_g) && check_segment(model, q, target, s.motion).collision_free) {
         if (try_now) {
           append_path(id);
           out.status = AStarOutcome::Status::kReached;
@@ -251,8 +250,8 @@ PlanResult plan_astar(const Problem& problem) {
   switch (o.status) {
     case AStarOutcome::Status::kReached:
       r.status = PlanStatus::kReached;
-      r.message = "reached the goal configuration after " + std::to_string(o.expansions) +
-                  " expansions (joint path " + detail::num(o.cost_rad) + " rad)";
+      r.message = "reached the goal configuration after " + std::to_string(o.expansions) + " expansions (joint path " +
+                  detail::num(o.cost_rad) + " rad)";
       break;
     case AStarOutcome::Status::kExhausted:
       r.status = PlanStatus::kNoPath;
@@ -263,9 +262,9 @@ PlanResult plan_astar(const Problem& problem) {
     case AStarOutcome::Status::kExpansionLimit:
     case AStarOutcome::Status::kBudget:
       r.status = detail::budget_status(budget);
-      r.message = std::string(budget.time_spent() ? "ran out of time" : "ran out of iterations") +
-                  " after " + std::to_string(o.expansions) + " expansions, the nearest node " +
-                  detail::num(near) + " m from the target";
+      r.message = std::string(budget.time_spent() ? "ran out of time" : "ran out of iterations") + " after " +
+                  std::to_string(o.expansions) + " expansions, the nearest node " + detail::num(near) +
+                  " m from the target";
       break;
   }
   if (!r.success()) search.append_path_to_nearest(r.path);  // the partial path reached

@@ -4,8 +4,7 @@
 
 namespace apfstar {
 
-LocalMinimumDetector::LocalMinimumDetector(const LocalMinimumRule& rule, double step_rad)
-    : rule_(rule) {
+LocalMinimumDetector::LocalMinimumDetector(const LocalMinimumRule& rule, double step_rad) : rule_(rule) {
   rule_.window = std::clamp(rule_.window, 2, LocalMinimumRule::kMaxWindow);
   min_displacement_rad_ = rule_.progress * rule_.window * step_rad;
 }

@@ -20,8 +20,7 @@ double flange_path_length_m(const ForwardKinematics& fk, std::span<const Joints>
   return length;
 }
 
-PathMetrics measure_path(const CollisionModel& model, std::span<const Joints> path,
-                         const Vec3& goal_position_m) {
+PathMetrics measure_path(const CollisionModel& model, std::span<const Joints> path, const Vec3& goal_position_m) {
   PathMetrics m;
   m.waypoints = static_cast<int>(path.size());
   if (path.empty()) return m;

@@ -32,8 +32,7 @@ PathVerdict judge_path(const CollisionModel& model, const std::vector<Joints>& p
   return v;
 }
 
-PathVerdict judge_path(const Problem& problem, const std::vector<Joints>& path,
-                       const MotionCheckSettings& checks) {
+PathVerdict judge_path(const Problem& problem, const std::vector<Joints>& path, const MotionCheckSettings& checks) {
   const CollisionModel& model = *problem.model;
   PathVerdict v = judge_path(model, path, checks);
   if (path.empty()) return v;
@@ -41,8 +40,7 @@ PathVerdict judge_path(const Problem& problem, const std::vector<Joints>& path,
   v.goal_tolerance_m = problem.settings.goal_tolerance_m;
   v.start_deviation_rad = (path.front() - problem.start).cwiseAbs().maxCoeff();
   v.starts_at_start = v.start_deviation_rad <= kStartTolerance_rad;
-  v.target_error_m =
-      (model.kinematics().flange_position(path.back()) - problem.goal_position_m).norm();
+  v.target_error_m = (model.kinematics().flange_position(path.back()) - problem.goal_position_m).norm();
   // The planners stop within the tolerance as they compute it; this absorbs the last bit of a
   // recomputation (1e-12 m), nothing a cell could measure.
   v.reaches_goal = v.target_error_m <= v.goal_tolerance_m * (1.0 + 1e-9) + 1e-12;
@@ -75,9 +73,9 @@ std::optional<std::string> path_failure(const PathVerdict& v, const CollisionMod
     const SegmentCheck& s = v.segments.first_failure;
     return "segment " + std::to_string(k) + " (waypoints " + std::to_string(k) + " to " + std::to_string(k + 1) +
            ") is not collision-free: " +
-           (s.budget_exhausted ? std::string("not certified within the check's budget")
-                               : model.describe(s.stop_pair) + " at " + number(100.0 * s.stop_t, "%.1f") +
-                                     "% of its length");
+           (s.budget_exhausted
+                ? std::string("not certified within the check's budget")
+                : model.describe(s.stop_pair) + " at " + number(100.0 * s.stop_t, "%.1f") + "% of its length");
   }
   return std::nullopt;
 }

@@ -21,15 +21,14 @@ std::optional<PlanResult> check_endpoints(const Problem& problem, const char* pl
   const int out = robot.first_joint_outside_limits(problem.start, 1e-9);
   if (out >= 0) {
     return fail(PlanStatus::kBlocked,
-                "the start configuration has joint " + std::to_string(out + 1) + " outside its limits",
-                problem.start);
+                "the start configuration has joint " + std::to_string(out + 1) + " outside its limits", problem.start);
   }
   const ClosestPair s = model.closest(problem.start);
   if (!(s.distance_m > floor_m)) {
-    return fail(PlanStatus::kBlocked,
-                "the start configuration is in collision (" + model.describe(s) + ", clearance " +
-                    num(s.distance_m) + " m)",
-                problem.start);
+    return fail(
+        PlanStatus::kBlocked,
+        "the start configuration is in collision (" + model.describe(s) + ", clearance " + num(s.distance_m) + " m)",
+        problem.start);
   }
   if (need_goal) {
     const int gout = robot.first_joint_outside_limits(problem.goal, 1e-9);
@@ -40,10 +39,10 @@ std::optional<PlanResult> check_endpoints(const Problem& problem, const char* pl
     }
     const ClosestPair g = model.closest(problem.goal);
     if (!(g.distance_m > floor_m)) {
-      return fail(PlanStatus::kNoPath,
-                  "the goal configuration is in collision (" + model.describe(g) + ", clearance " +
-                      num(g.distance_m) + " m)",
-                  problem.start);
+      return fail(
+          PlanStatus::kNoPath,
+          "the goal configuration is in collision (" + model.describe(g) + ", clearance " + num(g.distance_m) + " m)",
+          problem.start);
     }
   }
   return std::nullopt;

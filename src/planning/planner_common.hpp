@@ -22,8 +22,8 @@ inline std::string num(double v) {
 
 /// "after 123 iterations at 0.12 m from the target"
 inline std::string where_text(std::int64_t iterations, double distance_m) {
-  return "after " + std::to_string(iterations) + " iteration" + (iterations == 1 ? "" : "s") +
-         " at " + num(distance_m) + " m from the target";
+  return "after " + std::to_string(iterations) + " iteration" + (iterations == 1 ? "" : "s") + " at " +
+         num(distance_m) + " m from the target";
 }
 
 /// Why the budget stopped a planner: the status and the clause for the message.

@@ -26,8 +26,8 @@ Repulsion repulsion(double d, const FieldSettings& p) {
 /// J_p^T u for a point fixed on frame `link`: sum over joints i < link of
 /// (z_i x (p - o_i)) . u = z_i . ((p - o_i) x u), with z_i, o_i joint i's axis (for DH, z and
 /// origin of frame i). Adds scale times it to `out`.
-void add_point_gradient(const ForwardKinematics& fk, const FrameSet& frames, int link,
-                        const Vec3& point_m, const Vec3& u, double scale, Joints& out) {
+void add_point_gradient(const ForwardKinematics& fk, const FrameSet& frames, int link, const Vec3& point_m,
+                        const Vec3& u, double scale, Joints& out) {
   for (int i = 0; i < link && i < kDof; ++i) {
     const JointAxis a = fk.joint_axis(frames, i);
     out[i] += scale * a.direction.dot((point_m - a.point_m).cross(u));
@@ -36,16 +36,14 @@ void add_point_gradient(const ForwardKinematics& fk, const FrameSet& frames, int
 
 }  // namespace
 
-
 // ---- Classical field (Eqs. 7-14) ----------------------------------------------------------
 
-CartesianPotential::CartesianPotential(std::vector<Sphere> obstacles, const Vec3& target_m,
-                                       const FieldSettings& params)
+CartesianPotential::CartesianPotential(std::vector<Sphere> obstacles, const Vec3& target_m, const FieldSettings& params)
     : obstacles_(std::move(obstacles)), target_m_(target_m), params_(params) {}
 
 double CartesianPotential::value(const Vec3& x) const {
   double u = 0.5 * params_.k_attractive * (x - target_m_).squaredNorm();  // Eq. (7)
-  for (const Sphere& s : obstacles_) {                                   // Eqs. (8)-(9)
+  for (const Sphere& s : obstacles_) {                                    // Eqs. (8)-(9)
     const double d = (x - s.center_m).norm() - s.radius_m;
     if (d <= params_.influence_m) u += repulsion(d, params_).value;
   }
@@ -54,7 +52,7 @@ double CartesianPotential::value(const Vec3& x) const {
 
 Vec3 CartesianPotential::force(const Vec3& x) const {
   Vec3 f = params_.k_attractive * (target_m_ - x);  // Eq. (11), pointing at the target
-  for (const Sphere& s : obstacles_) {             // Eqs. (12)-(13)
+  for (const Sphere& s : obstacles_) {              // Eqs. (12)-(13)
     const Vec3 r = x - s.center_m;
     const double dist = r.norm();
     const double d = dist - s.radius_m;
@@ -66,8 +64,8 @@ Vec3 CartesianPotential::force(const Vec3& x) const {
 
 // ---- Modified field (Eqs. 18-21) ----------------------------------------------------------
 
-JointPotential::JointPotential(const CollisionModel& model, const Joints& goal,
-                               const Vec3& goal_position_m, const FieldSettings& params)
+JointPotential::JointPotential(const CollisionModel& model, const Joints& goal, const Vec3& goal_position_m,
+                               const FieldSettings& params)
     : model_(&model), goal_(goal), goal_position_m_(goal_position_m), params_(params) {}
 
 double JointPotential::value(const Joints& q) const { return evaluate<false>(q, nullptr); }
@@ -100,7 +98,7 @@ double JointPotential::evaluate(const Joints& q, Joints* gradient) const {
   // base column) gets no gradient.
   const auto limit = [&](const PairIndex& pair) {
     return pair.kind == ClosestPair::Kind::kSelf && !p.repel_self ? -std::numeric_limits<double>::infinity()
-                                                                 : p.influence_m;
+                                                                  : p.influence_m;
   };
   model_->for_each_pair(g, limit, [&](const PairIndex& pair, double d) {
     if (d > p.influence_m) return;
@@ -116,9 +114,11 @@ double JointPotential::evaluate(const Joints& q, Joints* gradient) const {
       if (!(wn > 0.0)) return;
       const Vec3 unit = w / wn;
       const ModelCapsule& m1 = caps[pair.capsule];
-      if (m1.moving) add_point_gradient(model_->kinematics(), frames, m1.link.frame, sd.on_first_m, unit, r.slope, pair_grad);
+      if (m1.moving)
+        add_point_gradient(model_->kinematics(), frames, m1.link.frame, sd.on_first_m, unit, r.slope, pair_grad);
       if (!obstacle && caps[pair.other].moving) {
-        add_point_gradient(model_->kinematics(), frames, caps[pair.other].link.frame, sd.on_second_m, unit, -r.slope, pair_grad);
+        add_point_gradient(model_->kinematics(), frames, caps[pair.other].link.frame, sd.on_second_m, unit, -r.slope,
+                           pair_grad);
       }
     }
   });

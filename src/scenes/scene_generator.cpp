@@ -273,11 +273,16 @@ const std::vector<SceneKind>& all_scene_kinds() {
 
 const char* to_string(SceneKind kind) {
   switch (kind) {
-    case SceneKind::kOpen: return "open";
-    case SceneKind::kTrap: return "trap";
-    case SceneKind::kNearGoal: return "near-goal";
-    case SceneKind::kNarrow: return "narrow";
-    case SceneKind::kClutter: return "clutter";
+    case SceneKind::kOpen:
+      return "open";
+    case SceneKind::kTrap:
+      return "trap";
+    case SceneKind::kNearGoal:
+      return "near-goal";
+    case SceneKind::kNarrow:
+      return "narrow";
+    case SceneKind::kClutter:
+      return "clutter";
   }
   return "unknown";
 }
@@ -306,11 +311,21 @@ GeneratedScene generate_scene(SceneKind kind, std::uint64_t seed, int index, con
     b.bare.geometry(b.goal, b.goal_geometry);
     bool ok = false;
     switch (kind) {
-      case SceneKind::kOpen: ok = place_open(rng, b, rng.integer(1, 3)); break;
-      case SceneKind::kTrap: ok = place_trap(rng, b); break;
-      case SceneKind::kNearGoal: ok = place_near_goal(rng, b); break;
-      case SceneKind::kNarrow: ok = place_narrow(rng, b); break;
-      case SceneKind::kClutter: ok = place_clutter(rng, b); break;
+      case SceneKind::kOpen:
+        ok = place_open(rng, b, rng.integer(1, 3));
+        break;
+      case SceneKind::kTrap:
+        ok = place_trap(rng, b);
+        break;
+      case SceneKind::kNearGoal:
+        ok = place_near_goal(rng, b);
+        break;
+      case SceneKind::kNarrow:
+        ok = place_narrow(rng, b);
+        break;
+      case SceneKind::kClutter:
+        ok = place_clutter(rng, b);
+        break;
     }
     if (!ok) continue;
     const CollisionModel model(b.robot, b.spheres);

@@ -48,8 +48,7 @@ PathPiece corner_blend(const Joints& a, const Joints& corner, const Joints& b, d
   if (theta < kStraightRad || theta > kPi - kReversalRad) return arc;
   const double half = 0.5 * theta;
   const double s4 = std::sin(0.25 * theta);
-  const double l =
-      std::min({0.5 * len_in, 0.5 * len_out, delta_rad * std::sin(half) / (2.0 * s4 * s4)});
+  const double l = std::min({0.5 * len_in, 0.5 * len_out, delta_rad * std::sin(half) / (2.0 * s4 * s4)});
   const double r = l / std::tan(half);
   Joints n = u2 - u1.dot(u2) * u1;  // inward normal at the arc's start
   n.normalize();
@@ -67,14 +66,12 @@ PathPiece corner_blend(const Joints& a, const Joints& corner, const Joints& b, d
 
 BlendedPath::BlendedPath(std::span<const Joints> polyline, std::span<const double> deviation_rad) {
   if (polyline.empty()) throw std::invalid_argument("BlendedPath: the polyline is empty");
-  if (!deviation_rad.empty() && deviation_rad.size() + 2 != polyline.size() &&
-      polyline.size() >= 2) {
+  if (!deviation_rad.empty() && deviation_rad.size() + 2 != polyline.size() && polyline.size() >= 2) {
     throw std::invalid_argument("BlendedPath: one deviation per interior point expected");
   }
   std::vector<double> delta;  // per kept point (0 for the ends)
   for (std::size_t i = 0; i < polyline.size(); ++i) {
-    const double d =
-        (i == 0 || i + 1 == polyline.size() || deviation_rad.empty()) ? 0.0 : deviation_rad[i - 1];
+    const double d = (i == 0 || i + 1 == polyline.size() || deviation_rad.empty()) ? 0.0 : deviation_rad[i - 1];
     if (!polyline_.empty() && (polyline[i] - polyline_.back()).norm() < kDuplicateRad) {
       if (i + 1 == polyline.size()) {
         polyline_.back() = polyline[i];  // the path ends exactly where it was asked to
@@ -173,8 +170,7 @@ std::vector<Joints> BlendedPath::sample_polyline(double max_chord_angle_rad) con
       push(p.position(p.length));
       continue;
     }
-    const int m =
-        std::max(1, static_cast<int>(std::ceil(p.angle() / std::max(max_chord_angle_rad, 1e-6))));
+    const int m = std::max(1, static_cast<int>(std::ceil(p.angle() / std::max(max_chord_angle_rad, 1e-6))));
     for (int k = 1; k <= m; ++k) push(p.position(p.length * k / m));
   }
   if ((out.back() - polyline_.back()).norm() < kDuplicateRad) {
@@ -198,8 +194,8 @@ double closing_rate_m_per_rad(const CollisionModel& model) {
   return rate;
 }
 
-bool certify_piece(const CollisionModel& model, const PathPiece& piece,
-                   const MotionCheckSettings& settings, double max_sagitta_rad) {
+bool certify_piece(const CollisionModel& model, const PathPiece& piece, const MotionCheckSettings& settings,
+                   double max_sagitta_rad) {
   if (piece.kind == PathPiece::Kind::kLine) {
     return check_segment(model, piece.start, piece.position(piece.length), settings).collision_free;
   }

@@ -7,8 +7,7 @@
 
 namespace apfstar::passes {
 
-double flange_length(const ForwardKinematics& fk, const Joints& a, const Joints& b,
-                     double step_rad) {
+double flange_length(const ForwardKinematics& fk, const Joints& a, const Joints& b, double step_rad) {
   if (step_rad <= 0.0) {
     const Joints pair[2] = {a, b};
     return flange_path_length_m(fk, pair);
@@ -25,8 +24,8 @@ double flange_length(const ForwardKinematics& fk, const Joints& a, const Joints&
   return length;
 }
 
-double flange_length_lower_bound(const ForwardKinematics& fk, const Joints& a, const Joints& b,
-                                 double step_rad, int chords) {
+double flange_length_lower_bound(const ForwardKinematics& fk, const Joints& a, const Joints& b, double step_rad,
+                                 int chords) {
   const Joints d = b - a;
   const double s = step_rad > 0.0 ? step_rad : kPi / 720.0;  // flange_path_length_m's 0.25 deg
   const int n = std::max(1, static_cast<int>(std::ceil(d.cwiseAbs().maxCoeff() / s)));
@@ -34,8 +33,7 @@ double flange_length_lower_bound(const ForwardKinematics& fk, const Joints& a, c
   double length = 0.0;
   Vec3 prev = fk.flange_position(a);
   for (int i = 1; i <= m; ++i) {
-    const int k =
-        static_cast<int>((static_cast<long long>(i) * n) / m);  // sample index, k = n at i = m
+    const int k = static_cast<int>((static_cast<long long>(i) * n) / m);  // sample index, k = n at i = m
     const Vec3 q = fk.flange_position(k == n ? b : Joints(a + (double(k) / n) * d));
     length += (q - prev).norm();
     prev = q;
@@ -43,9 +41,9 @@ double flange_length_lower_bound(const ForwardKinematics& fk, const Joints& a, c
   return length;
 }
 
-bool try_chain(const CollisionModel& model, const std::vector<Joints>& pts, double old_joint,
-               double old_flange, const MotionCheckSettings& motion, double step_rad, bool certify,
-               std::vector<double>& joint, std::vector<double>& flange, int& checks) {
+bool try_chain(const CollisionModel& model, const std::vector<Joints>& pts, double old_joint, double old_flange,
+               const MotionCheckSettings& motion, double step_rad, bool certify, std::vector<double>& joint,
+               std::vector<double>& flange, int& checks) {
   const ForwardKinematics& fk = model.kinematics();
   const std::size_t n = pts.size() - 1;
   joint.assign(n, 0.0);
@@ -61,8 +59,7 @@ bool try_chain(const CollisionModel& model, const std::vector<Joints>& pts, doub
   std::size_t longest = 0;
   for (std::size_t k = 1; k < n; ++k) longest = joint[k] > joint[longest] ? k : longest;
   double bound = 0.0;
-  for (std::size_t k = 0; k < n; ++k)
-    bound += (fk.flange_position(pts[k + 1]) - fk.flange_position(pts[k])).norm();
+  for (std::size_t k = 0; k < n; ++k) bound += (fk.flange_position(pts[k + 1]) - fk.flange_position(pts[k])).norm();
   if (bound > old_flange) return false;
   bound += flange_length_lower_bound(fk, pts[longest], pts[longest + 1], step_rad, 8) -
            (fk.flange_position(pts[longest + 1]) - fk.flange_position(pts[longest])).norm();
@@ -72,8 +69,7 @@ bool try_chain(const CollisionModel& model, const std::vector<Joints>& pts, doub
   const double spacing = 0.1;
   const int max_levels = 4;
   for (std::size_t k = 0; k < n; ++k) {
-    const int levels =
-        std::clamp(static_cast<int>(std::ceil(std::log2(joint[k] / spacing + 1.0))), 1, max_levels);
+    const int levels = std::clamp(static_cast<int>(std::ceil(std::log2(joint[k] / spacing + 1.0))), 1, max_levels);
     for (int level = 1; level <= levels; ++level) {  // midpoint first, then quarters, eighths...
       const int parts = 1 << level;
       for (int m = 1; m < parts; m += 2) {
@@ -92,8 +88,7 @@ bool try_chain(const CollisionModel& model, const std::vector<Joints>& pts, doub
   if (!certify) return true;
   std::vector<std::size_t> order(n);
   for (std::size_t k = 0; k < n; ++k) order[k] = k;
-  std::sort(order.begin(), order.end(),
-            [&](std::size_t a, std::size_t b) { return joint[a] > joint[b]; });
+  std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return joint[a] > joint[b]; });
   for (const std::size_t k : order) {
     ++checks;
     if (!check_segment(model, pts[k], pts[k + 1], motion).collision_free) return false;

@@ -12,8 +12,7 @@ namespace apfstar {
 namespace passes {
 
 ShortcutResult shortcut_phases(const CollisionModel& model, std::span<const Joints> path,
-                               const ShortcutSettings& settings, double step_rad, bool lazy,
-                               bool& lazy_failed) {
+                               const ShortcutSettings& settings, double step_rad, bool lazy, bool& lazy_failed) {
   lazy_failed = false;
   ShortcutResult out;
   out.path.assign(path.begin(), path.end());
@@ -60,10 +59,8 @@ ShortcutResult shortcut_phases(const CollisionModel& model, std::span<const Join
       pts.push_back(p.q[j - 1] + t * (p.q[j] - p.q[j - 1]));
     }
     pts.push_back(p.q[j]);
-    const double old_joint = p.joint_sum[j] - p.joint_sum[i],
-                 old_flange = p.flange_sum[j] - p.flange_sum[i];
-    if (!try_chain(model, pts, old_joint, old_flange, settings.motion, step_rad, !lazy, mj, mf,
-                   out.segment_checks)) {
+    const double old_joint = p.joint_sum[j] - p.joint_sum[i], old_flange = p.flange_sum[j] - p.flange_sum[i];
+    if (!try_chain(model, pts, old_joint, old_flange, settings.motion, step_rad, !lazy, mj, mf, out.segment_checks)) {
       continue;
     }
     p.splice(i, j, std::vector<Joints>(pts.begin() + 1, pts.end() - 1), mj, mf, lazy);
@@ -79,9 +76,8 @@ ShortcutResult shortcut_phases(const CollisionModel& model, std::span<const Join
       std::size_t next = i + 1;
       for (std::size_t j = n - 1; j >= i + 2; --j) {
         const std::vector<Joints> pts{p.q[i], p.q[j]};
-        if (try_chain(model, pts, p.joint_sum[j] - p.joint_sum[i],
-                      p.flange_sum[j] - p.flange_sum[i], settings.motion, step_rad, true, mj, mf,
-                      out.segment_checks)) {
+        if (try_chain(model, pts, p.joint_sum[j] - p.joint_sum[i], p.flange_sum[j] - p.flange_sum[i], settings.motion,
+                      step_rad, true, mj, mf, out.segment_checks)) {
           next = j;
           ++out.greedy_accepted;
           break;
@@ -108,14 +104,12 @@ ShortcutResult shortcut_phases(const CollisionModel& model, std::span<const Join
 }
 
 ShortcutResult shortcut_verified(const CollisionModel& model, std::span<const Joints> path,
-                                 const ShortcutSettings& settings, double input_flange_m,
-                                 bool input_certified, double& output_flange_m) {
+                                 const ShortcutSettings& settings, double input_flange_m, bool input_certified,
+                                 double& output_flange_m) {
   ShortcutResult out;
   out.path.assign(path.begin(), path.end());
   const ForwardKinematics& fk = model.kinematics();
-  auto input_flange = [&] {
-    return input_flange_m >= 0.0 ? input_flange_m : flange_path_length_m(fk, path);
-  };
+  auto input_flange = [&] { return input_flange_m >= 0.0 ? input_flange_m : flange_path_length_m(fk, path); };
   output_flange_m = -1.0;
   if (path.size() < 3) return out;
   // The input must be certified (margin 0), so that every segment of the output is.

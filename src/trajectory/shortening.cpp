@@ -6,21 +6,19 @@
 
 namespace apfstar {
 
-double clearance_to_keep_m(double input_clearance_m, const ShorteningSettings& settings,
-                           double clearance_margin_m, const MotionCheckSettings& checks) {
+double clearance_to_keep_m(double input_clearance_m, const ShorteningSettings& settings, double clearance_margin_m,
+                           const MotionCheckSettings& checks) {
   double keep = std::min(settings.shortcut_clearance_m, input_clearance_m);
   keep = std::max(keep, clearance_margin_m);
   return keep > 2.0 * checks.contact_tolerance_m ? keep : 0.0;
 }
 
-ShortenedPath shorten_path(const CollisionModel& model, std::span<const Joints> path,
-                           const PathMetrics& measured, const ShorteningSettings& settings,
-                           std::uint64_t seed, double clearance_margin_m) {
+ShortenedPath shorten_path(const CollisionModel& model, std::span<const Joints> path, const PathMetrics& measured,
+                           const ShorteningSettings& settings, std::uint64_t seed, double clearance_margin_m) {
   ShortenedPath out;
   out.clearance_kept_m = clearance_to_keep_m(measured.min_clearance_m, settings, clearance_margin_m);
   ShortcutSettings sc;
-  sc.random_attempts =
-      static_cast<int>(std::clamp<std::int64_t>(settings.shortcut_attempts, 0, 1 << 30));
+  sc.random_attempts = static_cast<int>(std::clamp<std::int64_t>(settings.shortcut_attempts, 0, 1 << 30));
   sc.seed = seed;
   sc.motion.margin_m = out.clearance_kept_m;
   SmoothingSettings sm;
@@ -44,11 +42,9 @@ ShortenedPath shorten_path(const CollisionModel& model, std::span<const Joints> 
       out.smoothing = passes::smooth_verified(model, out.path, sm, measured.path_length_m, verified);
       out.path = out.smoothing.path;
     }
-    const bool changed = out.shortcut.random_accepted + out.shortcut.greedy_accepted +
-                             out.smoothing.smoothed_corners >
-                         0;
-    if (!changed || verified >= 0.0 ||
-        flange_path_length_m(model.kinematics(), out.path) <= measured.path_length_m) {
+    const bool changed =
+        out.shortcut.random_accepted + out.shortcut.greedy_accepted + out.smoothing.smoothed_corners > 0;
+    if (!changed || verified >= 0.0 || flange_path_length_m(model.kinematics(), out.path) <= measured.path_length_m) {
       return out;
     }
   }
@@ -61,15 +57,15 @@ ShortenedPath shorten_path(const CollisionModel& model, std::span<const Joints> 
   out.smoothing = {};
   if (smoothing) {
     double verified = -1.0;
-    out.smoothing = passes::smooth_verified(model, out.path, sm,
-                                    flange_m >= 0.0 ? flange_m : measured.path_length_m, verified);
+    out.smoothing =
+        passes::smooth_verified(model, out.path, sm, flange_m >= 0.0 ? flange_m : measured.path_length_m, verified);
     out.path = out.smoothing.path;
   }
   return out;
 }
 
-ShortenedPath shorten_path(const CollisionModel& model, std::span<const Joints> path,
-                           const PathMetrics& measured, const PlannerSettings& settings) {
+ShortenedPath shorten_path(const CollisionModel& model, std::span<const Joints> path, const PathMetrics& measured,
+                           const PlannerSettings& settings) {
   return shorten_path(model, path, measured, settings.shortening, settings.seed, settings.clearance_margin_m);
 }
 

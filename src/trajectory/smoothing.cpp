@@ -12,8 +12,7 @@ namespace apfstar {
 namespace passes {
 
 SmoothingResult smooth_verified(const CollisionModel& model, std::span<const Joints> path,
-                                const SmoothingSettings& settings, double input_flange_m,
-                                double& verified_flange_m) {
+                                const SmoothingSettings& settings, double input_flange_m, double& verified_flange_m) {
   verified_flange_m = -1.0;
   SmoothingResult out;
   out.path.assign(path.begin(), path.end());
@@ -33,17 +32,16 @@ SmoothingResult smooth_verified(const CollisionModel& model, std::span<const Joi
     for (int h = 0; h <= settings.max_halvings; ++h, delta *= 0.5) {
       const PathPiece arc = corner_blend(path[i - 1], path[i], path[i + 1], delta);
       if (arc.kind != PathPiece::Kind::kArc) break;  // straight or a reversal: nothing to smooth
-      const int m = std::max(
-          1, static_cast<int>(std::ceil(arc.angle() / std::max(settings.chord_angle_rad, 1e-6))));
+      const int m = std::max(1, static_cast<int>(std::ceil(arc.angle() / std::max(settings.chord_angle_rad, 1e-6))));
       std::vector<Joints> chain;
       for (int k = 0; k <= m; ++k) chain.push_back(arc.position(arc.length * k / m));
       const Joints& a = chain.front();
       const Joints& b = chain.back();
       const double old_joint = (path[i] - a).norm() + (b - path[i]).norm();
-      const double old_flange = flange_length(fk, a, path[i], kCoarseStepRad) +
-                                flange_length(fk, path[i], b, kCoarseStepRad);
-      if (try_chain(model, chain, old_joint, old_flange, settings.motion, kCoarseStepRad, true, mj,
-                    mf, out.segment_checks)) {
+      const double old_flange =
+          flange_length(fk, a, path[i], kCoarseStepRad) + flange_length(fk, path[i], b, kCoarseStepRad);
+      if (try_chain(model, chain, old_joint, old_flange, settings.motion, kCoarseStepRad, true, mj, mf,
+                    out.segment_checks)) {
         double nf = 0.0;
         for (double f : mf) nf += f;
         corners[i] = {true, std::move(chain), old_flange - nf};
@@ -57,8 +55,7 @@ SmoothingResult smooth_verified(const CollisionModel& model, std::span<const Joi
     for (std::size_t k = 0; k + 1 < n; ++k) s += (path[k + 1] - path[k]).norm();
     return s;
   }();
-  const double input_flange =
-      input_flange_m >= 0.0 ? input_flange_m : flange_path_length_m(fk, path);
+  const double input_flange = input_flange_m >= 0.0 ? input_flange_m : flange_path_length_m(fk, path);
   for (;;) {
     // Assemble: each leg from the previous corner's exit (or waypoint) to the next corner's entry.
     std::vector<Joints> result{path[0]};
@@ -91,8 +88,7 @@ SmoothingResult smooth_verified(const CollisionModel& model, std::span<const Joi
     leg_checks.margin_m = 0.0;
     for (std::size_t k = 0; k + 1 < result.size() && !failed; ++k) {
       if (input[k] >= 0 && input[k + 1] == input[k] + 1) continue;  // a segment of the input
-      if (owner[k + 1] != 0 &&
-          (owner[k] == owner[k + 1] || corners[owner[k + 1]].chain[0] == result[k])) {
+      if (owner[k + 1] != 0 && (owner[k] == owner[k + 1] || corners[owner[k + 1]].chain[0] == result[k])) {
         continue;  // a chord of a corner's chain, certified when the corner was decided
       }
       // A leg (ending at a corner's entry or a waypoint) is a piece of an input segment, so it
@@ -100,8 +96,7 @@ SmoothingResult smooth_verified(const CollisionModel& model, std::span<const Joi
       // starting at the previous corner's exit is new and keeps the margin.
       const bool leg = owner[k + 1] == 0;
       ++out.segment_checks;
-      if (!check_segment(model, result[k], result[k + 1], leg ? leg_checks : settings.motion)
-               .collision_free) {
+      if (!check_segment(model, result[k], result[k + 1], leg ? leg_checks : settings.motion).collision_free) {
         failed = true;
         failed_corner = owner[k + 1] != 0 ? owner[k + 1] : owner[k];
         if (failed_corner == 0) {  // a leg ending at a corner's entry
@@ -128,8 +123,7 @@ SmoothingResult smooth_verified(const CollisionModel& model, std::span<const Joi
       // Splitting the legs changed the flange's sampling: give up the smallest saving.
       std::size_t worst = 0;
       for (std::size_t c = 1; c + 1 < n; ++c) {
-        if (corners[c].blended && (worst == 0 || corners[c].saving_m < corners[worst].saving_m))
-          worst = c;
+        if (corners[c].blended && (worst == 0 || corners[c].saving_m < corners[worst].saving_m)) worst = c;
       }
       if (worst == 0) {
         out.path.assign(path.begin(), path.end());
@@ -142,8 +136,7 @@ SmoothingResult smooth_verified(const CollisionModel& model, std::span<const Joi
     verified_flange_m = flange;
     break;
   }
-  for (std::size_t i = 1; i + 1 < n; ++i)
-    (corners[i].blended ? out.smoothed_corners : out.kept_corners)++;
+  for (std::size_t i = 1; i + 1 < n; ++i) (corners[i].blended ? out.smoothed_corners : out.kept_corners)++;
   return out;
 }
 

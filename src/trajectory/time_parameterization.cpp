@@ -25,8 +25,7 @@ struct Halfplane {
 
 /// The range of f = p cos(phi) + q sin(phi) over [lo, hi], hi - lo < pi, from cos and sin at
 /// both ends: the ends' values, or the amplitude where f' changes sign inside.
-std::pair<double, double> sinusoid_range(double p, double q, double cl, double sl, double ch,
-                                         double sh) {
+std::pair<double, double> sinusoid_range(double p, double q, double cl, double sl, double ch, double sh) {
   const double a = p * cl + q * sl, b = p * ch + q * sh;
   double mn = std::min(a, b), mx = std::max(a, b);
   const double da = -p * sl + q * cl, db = -p * sh + q * ch;
@@ -84,8 +83,8 @@ URange u_range(std::span<const Halfplane> hs, double x) {
 constexpr std::size_t kMaxHalfplanes = 6 * kDof * 2 + 4;
 
 /// Interval i's constraints on (x_i, u), with x_{i+1} = x_i + 2 ds u kept in [0, x_next_max].
-std::size_t constraints(const Interval& in, const std::vector<ArcBounds>& arcs, const Joints& amax,
-                        double x_next_max, std::array<Halfplane, kMaxHalfplanes>& out) {
+std::size_t constraints(const Interval& in, const std::vector<ArcBounds>& arcs, const Joints& amax, double x_next_max,
+                        std::array<Halfplane, kMaxHalfplanes>& out) {
   std::size_t n = 0;
   const double two_ds = 2.0 * in.ds;
   if (in.line) {
@@ -98,10 +97,8 @@ std::size_t constraints(const Interval& in, const std::vector<ArcBounds>& arcs, 
     out[n++] = {0.0, 1.0, b.x_velocity};
     out[n++] = {two_ds, 1.0, b.x_velocity};
     for (int j = 0; j < kDof; ++j) {
-      const double clo = b.clo[static_cast<std::size_t>(j)],
-                   chi = b.chi[static_cast<std::size_t>(j)];
-      for (const double P :
-           {b.plo[static_cast<std::size_t>(j)], b.phi[static_cast<std::size_t>(j)]}) {
+      const double clo = b.clo[static_cast<std::size_t>(j)], chi = b.chi[static_cast<std::size_t>(j)];
+      for (const double P : {b.plo[static_cast<std::size_t>(j)], b.phi[static_cast<std::size_t>(j)]}) {
         out[n++] = {P, chi, amax[j]};
         out[n++] = {P + two_ds * chi, chi, amax[j]};
         out[n++] = {-P, -clo, amax[j]};
@@ -152,16 +149,13 @@ double max_x(std::span<const Halfplane> hs) {
 
 }  // namespace
 
-Trajectory time_parameterize(const BlendedPath& path, const JointLimits& limits,
-                             const TimingSettings& settings) {
+Trajectory time_parameterize(const BlendedPath& path, const JointLimits& limits, const TimingSettings& settings) {
   const double h = std::max(settings.grid_step_rad, 1e-6);
-  const double arc_step =
-      std::clamp(settings.grid_arc_angle_rad, 1e-4, 0.5 * kPi);  // < pi: sinusoid_range
+  const double arc_step = std::clamp(settings.grid_arc_angle_rad, 1e-4, 0.5 * kPi);  // < pi: sinusoid_range
   const Joints vmax = limits.velocity_rad_s * (1.0 - kLimitMargin);
   const Joints amax = limits.acceleration_rad_s2 * (1.0 - kLimitMargin);
   for (int j = 0; j < kDof; ++j) {
-    if (!(vmax[j] > 0.0) || !(amax[j] > 0.0))
-      throw std::invalid_argument("time_parameterize: limits must be positive");
+    if (!(vmax[j] > 0.0) || !(amax[j] > 0.0)) throw std::invalid_argument("time_parameterize: limits must be positive");
   }
 
   // The grid, with each arc interval's bounds of q' and q''. A line needs one interval: its
@@ -288,8 +282,7 @@ Trajectory time_parameterize(const BlendedPath& path, const JointLimits& limits,
     const double sd1 = std::sqrt(x1);
     const double sum = k.sdot + sd1;
     if (ds > 0.0) {
-      if (!(sum > 0.0))
-        throw std::logic_error("time_parameterize: the motion came to rest inside the path");
+      if (!(sum > 0.0)) throw std::logic_error("time_parameterize: the motion came to rest inside the path");
       const double dt = 2.0 * ds / sum;
       k.u = (sd1 - k.sdot) / dt;
       t += dt;
@@ -303,8 +296,7 @@ Trajectory time_parameterize(const BlendedPath& path, const JointLimits& limits,
       push(in.s0, in.ds, x0, x1, in.piece);
       continue;
     }
-    const double peak =
-        std::max({std::min(in.line_x, 0.5 * (x0 + x1) + in.line_u * in.ds), x0, x1});
+    const double peak = std::max({std::min(in.line_x, 0.5 * (x0 + x1) + in.line_u * in.ds), x0, x1});
     // Sub-intervals shorter than 1e-12 rad are merged into their neighbour (their u would be
     // rounding noise).
     constexpr double kTiny = 1e-12;
@@ -344,8 +336,7 @@ Trajectory time_parameterize(const BlendedPath& path, const JointLimits& limits,
   return Trajectory(path, std::move(knots));
 }
 
-TimedPath plan_trajectory(const CollisionModel& model, std::span<const Joints> path,
-                          const TimingSettings& settings) {
+TimedPath plan_trajectory(const CollisionModel& model, std::span<const Joints> path, const TimingSettings& settings) {
   if (path.size() > kMaxTrajectoryWaypoints) {
     throw InputError("the path has " + std::to_string(path.size()) + " waypoints, more than the limit of " +
                      std::to_string(kMaxTrajectoryWaypoints) + " for a timed trajectory");
@@ -373,8 +364,7 @@ TimedPath plan_trajectory(const CollisionModel& model, std::span<const Joints> p
     if (c == CornerKind::kBlended) ++out.blended_corners;
     if (c == CornerKind::kSharp) ++out.stopped_corners;
   }
-  out.trajectory =
-      time_parameterize(blended, joint_limits(model.robot(), settings.speed_scale), settings);
+  out.trajectory = time_parameterize(blended, joint_limits(model.robot(), settings.speed_scale), settings);
   return out;
 }
 

@@ -28,8 +28,7 @@ void check_trajectory_samples(double duration_s, double rate_hz, bool at_least) 
 double min_duration_s(const JointLimits& limits, const Joints& from, const Joints& to) {
   double t = 0.0;
   for (int j = 0; j < kDof; ++j) {
-    const double d = std::fabs(to[j] - from[j]), v = limits.velocity_rad_s[j],
-                 a = limits.acceleration_rad_s2[j];
+    const double d = std::fabs(to[j] - from[j]), v = limits.velocity_rad_s[j], a = limits.acceleration_rad_s2[j];
     if (!(d > 0.0) || !(v > 0.0) || !(a > 0.0)) continue;
     // Rest to rest: a triangle (2 sqrt(d / a)) when the speed limit is not reached, else a trapezoid.
     t = std::max(t, d <= v * v / a ? 2.0 * std::sqrt(d / a) : d / v + v / a);
@@ -43,16 +42,14 @@ JointLimits joint_limits(const Robot& robot, double speed_scale) {
   }
   JointLimits l;
   for (int j = 0; j < kDof; ++j) {
-    l.velocity_rad_s[j] =
-        robot.joints[static_cast<std::size_t>(j)].max_velocity_rad_s * speed_scale;
-    l.acceleration_rad_s2[j] = robot.joints[static_cast<std::size_t>(j)].max_acceleration_rad_s2 *
-                               speed_scale * speed_scale;
+    l.velocity_rad_s[j] = robot.joints[static_cast<std::size_t>(j)].max_velocity_rad_s * speed_scale;
+    l.acceleration_rad_s2[j] =
+        robot.joints[static_cast<std::size_t>(j)].max_acceleration_rad_s2 * speed_scale * speed_scale;
   }
   return l;
 }
 
-Trajectory::Trajectory(BlendedPath path, std::vector<Knot> knots)
-    : path_(std::move(path)), knots_(std::move(knots)) {}
+Trajectory::Trajectory(BlendedPath path, std::vector<Knot> knots) : path_(std::move(path)), knots_(std::move(knots)) {}
 
 TrajectoryState Trajectory::at(double t_s) const {
   TrajectoryState st;
@@ -63,10 +60,8 @@ TrajectoryState Trajectory::at(double t_s) const {
     return st;
   }
   const double t = std::max(0.0, t_s);
-  auto it = std::upper_bound(knots_.begin(), knots_.end(), t,
-                             [](double v, const Knot& k) { return v < k.t; });
-  const std::size_t i =
-      static_cast<std::size_t>(std::max<std::ptrdiff_t>(0, (it - knots_.begin()) - 1));
+  auto it = std::upper_bound(knots_.begin(), knots_.end(), t, [](double v, const Knot& k) { return v < k.t; });
+  const std::size_t i = static_cast<std::size_t>(std::max<std::ptrdiff_t>(0, (it - knots_.begin()) - 1));
   const Knot& k = knots_[i];
   const Knot& next = knots_[std::min(i + 1, knots_.size() - 1)];
   const double tau = t - k.t;
@@ -82,8 +77,7 @@ TrajectoryState Trajectory::at(double t_s) const {
 }
 
 std::vector<TrajectoryState> Trajectory::sample(double rate_hz) const {
-  if (!(rate_hz > 0.0))
-    throw std::invalid_argument("Trajectory::sample: the rate must be positive");
+  if (!(rate_hz > 0.0)) throw std::invalid_argument("Trajectory::sample: the rate must be positive");
   const double T = duration_s();
   check_trajectory_samples(T, rate_hz);
   std::vector<TrajectoryState> out;

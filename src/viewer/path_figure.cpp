@@ -1,7 +1,5 @@
 #include "apfstar/viewer/path_figure.hpp"
 
-#include "markup.hpp"
-
 #include <spawn.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -17,6 +15,7 @@
 #include "apfstar/io/atomic_file.hpp"
 #include "apfstar/io/svg_figure.hpp"
 #include "apfstar/kinematics/forward.hpp"
+#include "markup.hpp"
 
 extern char** environ;
 
@@ -27,7 +26,6 @@ namespace {
 constexpr const char* kObstacleColor = "#f0a500";
 constexpr const char* kStartColor = "#2ca02c";
 constexpr const char* kGoalColor = "#e377c2";
-
 
 std::string color_of(const ViewPath& p, std::size_t i) {
   return p.color.empty() ? view_palette()[i % view_palette().size()] : p.color;
@@ -142,7 +140,8 @@ std::string render_joint_angles_svg(const Robot& robot, const std::vector<ViewPa
   o << "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" << width << "\" height=\"" << height << "\" viewBox=\"0 0 "
     << width << " " << height << "\" font-family=\"sans-serif\" font-size=\"12\">\n";
   o << "<rect width=\"100%\" height=\"100%\" fill=\"white\"/>\n";
-  o << "<text x=\"" << width / 2 << "\" y=\"24\" text-anchor=\"middle\" font-size=\"16\">" << io::xml_escape(title) << "</text>\n";
+  o << "<text x=\"" << width / 2 << "\" y=\"24\" text-anchor=\"middle\" font-size=\"16\">" << io::xml_escape(title)
+    << "</text>\n";
   for (int j = 0; j < kDof; ++j) {
     const int column = j % 2;  // two panels a row
     const int row = j / 2;
@@ -170,8 +169,8 @@ std::string render_joint_angles_svg(const Robot& robot, const std::vector<ViewPa
     const double ys = nice_step(hi - lo, 4);
     for (double t = std::ceil(lo / ys) * ys; t <= hi; t += ys) {
       o << "<line x1=\"" << x0 - 4 << "\" y1=\"" << py(t) << "\" x2=\"" << x0 << "\" y2=\"" << py(t)
-        << "\" stroke=\"#444\"/><text x=\"" << x0 - 7 << "\" y=\"" << py(t) + 4 << "\" text-anchor=\"end\">"
-        << tick(t) << "</text>\n";
+        << "\" stroke=\"#444\"/><text x=\"" << x0 - 7 << "\" y=\"" << py(t) + 4 << "\" text-anchor=\"end\">" << tick(t)
+        << "</text>\n";
     }
     const double xs = nice_step(s_max, 5);
     for (double t = 0; t <= s_max + 1e-12; t += xs) {
@@ -189,7 +188,8 @@ std::string render_joint_angles_svg(const Robot& robot, const std::vector<ViewPa
     for (std::size_t i = 0; i < paths.size(); ++i) {
       const auto& q = paths[i].path;
       const std::size_t n = q.size();
-      const std::size_t stride = std::max<std::size_t>(1, static_cast<std::size_t>(std::ceil(static_cast<double>(n) / kMaxPoints)));
+      const std::size_t stride =
+          std::max<std::size_t>(1, static_cast<std::size_t>(std::ceil(static_cast<double>(n) / kMaxPoints)));
       o << "<polyline fill=\"none\" stroke=\"" << color_of(paths[i], i) << "\" stroke-width=\"1.6\" points=\"";
       for (std::size_t k = 0; k < n; k += stride) o << px(s[i][k]) << "," << py(rad_to_deg(q[k][j])) << " ";
       o << px(s[i][n - 1]) << "," << py(rad_to_deg(q[n - 1][j])) << "\"/>\n";
@@ -197,7 +197,8 @@ std::string render_joint_angles_svg(const Robot& robot, const std::vector<ViewPa
     o << "</g>\n";
   }
   const double axis_y = bottom + 36;
-  o << "<text x=\"" << width / 2 << "\" y=\"" << axis_y << "\" text-anchor=\"middle\">joint-space path length (rad)</text>\n";
+  o << "<text x=\"" << width / 2 << "\" y=\"" << axis_y
+    << "\" text-anchor=\"middle\">joint-space path length (rad)</text>\n";
   double lx = kLeft;
   const double ly = axis_y + 26;
   for (std::size_t i = 0; i < paths.size(); ++i) {
@@ -214,8 +215,7 @@ std::string render_joint_angles_svg(const Robot& robot, const std::vector<ViewPa
 
 bool convert_svg_to_png(const std::string& svg_file, const std::string& png_file) {
   const std::string tmp = png_file + ".tmp." + std::to_string(::getpid());
-  std::vector<std::string> args = {"rsvg-convert", "--background-color", "white",
-                                   "--output", tmp, svg_file};
+  std::vector<std::string> args = {"rsvg-convert", "--background-color", "white", "--output", tmp, svg_file};
   std::vector<char*> argv;
   for (std::string& a : args) argv.push_back(a.data());
   argv.push_back(nullptr);

@@ -1,11 +1,9 @@
 #include "apfstar/viewer/view_page.hpp"
 
-#include "markup.hpp"
-
 #include <algorithm>
 #include <bit>
-#include <cmath>
 #include <cctype>
+#include <cmath>
 #include <filesystem>
 #include <nlohmann/json.hpp>
 #include <string_view>
@@ -14,6 +12,7 @@
 #include "apfstar/io/report_file.hpp"
 #include "apfstar/io/scenario_problem.hpp"
 #include "apfstar/planning/problem.hpp"
+#include "markup.hpp"
 #include "yaml_fields.hpp"
 
 namespace apfstar {
@@ -30,9 +29,7 @@ using nlohmann::json;
 constexpr std::string_view kTitleToken = "@@APFSTAR_TITLE@@";
 constexpr std::string_view kDataToken = "@@APFSTAR_DATA@@";
 
-[[noreturn]] void fail(const std::string& where, const std::string& what) {
-  throw InputError(where + ": " + what);
-}
+[[noreturn]] void fail(const std::string& where, const std::string& what) { throw InputError(where + ": " + what); }
 
 std::string type_name(const json& v) { return v.type_name(); }
 
@@ -60,10 +57,10 @@ std::string optional_text(const json& r, const char* key, const std::string& whe
   return it->get<std::string>();
 }
 
-
 bool is_hex_color(const std::string& c) {
   if (c.size() != 7 || c[0] != '#') return false;
-  return std::all_of(c.begin() + 1, c.end(), [](char ch) { return std::isxdigit(static_cast<unsigned char>(ch)) != 0; });
+  return std::all_of(c.begin() + 1, c.end(),
+                     [](char ch) { return std::isxdigit(static_cast<unsigned char>(ch)) != 0; });
 }
 
 json vec_json(const Eigen::Ref<const Eigen::VectorXd>& v) {
@@ -77,8 +74,7 @@ json vec_json(const Eigen::Ref<const Eigen::VectorXd>& v) {
 json robot_json(const Robot& robot, const std::optional<ToolCapsule>& tool, const std::vector<Sphere>& obstacles) {
   // The page's kinematics is DH (viewer/src/kinematics.js).
   if (robot.chain) {
-    throw InputError("robot '" + robot.name +
-                     "': the viewer draws DH robots only, not URDF joint-origin chains");
+    throw InputError("robot '" + robot.name + "': the viewer draws DH robots only, not URDF joint-origin chains");
   }
   const CollisionModel model(robot, {}, tool);
   const ForwardKinematics& fk = model.kinematics();
@@ -88,8 +84,13 @@ json robot_json(const Robot& robot, const std::optional<ToolCapsule>& tool, cons
   double reach = 0.0;  // from frame 1 (the shoulder) outward
   for (int i = 0; i < kDof; ++i) {
     const DhJoint& j = robot.joints[i];
-    joints.push_back({{"name", j.name}, {"d", fk.d_m[i]}, {"a", fk.a_m[i]}, {"cos_alpha", fk.cos_alpha[i]},
-                      {"sin_alpha", fk.sin_alpha[i]}, {"offset", fk.offset_rad[i]}, {"min", j.min_rad},
+    joints.push_back({{"name", j.name},
+                      {"d", fk.d_m[i]},
+                      {"a", fk.a_m[i]},
+                      {"cos_alpha", fk.cos_alpha[i]},
+                      {"sin_alpha", fk.sin_alpha[i]},
+                      {"offset", fk.offset_rad[i]},
+                      {"min", j.min_rad},
                       {"max", j.max_rad}});
     if (i > 0) reach += std::hypot(j.a_m, j.d_m);
   }
@@ -99,9 +100,14 @@ json robot_json(const Robot& robot, const std::optional<ToolCapsule>& tool, cons
   double thickest = 0.0;
   for (const ModelCapsule& c : model.capsules()) {
     if (c.moving) thickest = std::max(thickest, c.link.radius_m);
-    caps.push_back({{"name", c.link.name}, {"frame", c.link.frame}, {"from", vec_json(c.link.start_m)},
-                    {"to", vec_json(c.link.end_m)}, {"radius", c.link.radius_m}, {"moving", c.moving}});
-    if (c.link.frame == kDof) extra = std::max(extra, std::max(c.link.start_m.norm(), c.link.end_m.norm()) + c.link.radius_m);
+    caps.push_back({{"name", c.link.name},
+                    {"frame", c.link.frame},
+                    {"from", vec_json(c.link.start_m)},
+                    {"to", vec_json(c.link.end_m)},
+                    {"radius", c.link.radius_m},
+                    {"moving", c.moving}});
+    if (c.link.frame == kDof)
+      extra = std::max(extra, std::max(c.link.start_m.norm(), c.link.end_m.norm()) + c.link.radius_m);
   }
   r["capsules"] = std::move(caps);
   r["obstacle_capsules"] = model.obstacle_capsules();
@@ -215,7 +221,8 @@ ViewPath view_path_from_report(const json& report, const std::string& where) {
   if (!p->is_array()) fail(where, "path: expected a list of joint vectors, got " + type_name(*p));
   if (p->empty()) fail(where, "path: the path is empty");
   v.path.reserve(p->size());
-  for (std::size_t k = 0; k < p->size(); ++k) v.path.push_back(read_vector<kDof>((*p)[k], where, "path[" + std::to_string(k) + "]"));
+  for (std::size_t k = 0; k < p->size(); ++k)
+    v.path.push_back(read_vector<kDof>((*p)[k], where, "path[" + std::to_string(k) + "]"));
   v.planner = optional_text(report, "planner", where);
   v.status = optional_text(report, "status", where);
   v.message = optional_text(report, "message", where);
@@ -270,8 +277,7 @@ ViewPath read_view_path(const std::string& file) {
   return v;
 }
 
-std::string render_view_html(const Scenario& scenario, const std::vector<ViewPath>& paths,
-                             const ViewOptions& options) {
+std::string render_view_html(const Scenario& scenario, const std::vector<ViewPath>& paths, const ViewOptions& options) {
   json data;
   data["format"] = "apfstar-view";
   data["version"] = 1;
@@ -334,7 +340,8 @@ std::string render_view_html(const Scenario& scenario, const std::vector<ViewPat
     for (std::size_t k = 0; k < v.path.size(); ++k) {
       for (int j = 0; j < kDof; ++j) {
         if (!std::isfinite(v.path[k][j])) {
-          throw InputError(where + ": waypoint " + std::to_string(k) + ", joint " + std::to_string(j + 1) + " is not finite");
+          throw InputError(where + ": waypoint " + std::to_string(k) + ", joint " + std::to_string(j + 1) +
+                           " is not finite");
         }
       }
       q.push_back(vec_json(v.path[k]));
@@ -373,11 +380,13 @@ std::string render_workspace_html(const Robot& robot, std::span<const Vec3> poin
   for (std::size_t i = 0; i < n; i += std::max<std::size_t>(stride, 1)) {
     for (int a = 0; a < 3; ++a) {
       const auto bits = std::bit_cast<std::uint32_t>(static_cast<float>(points[i][a]));
-      for (int b = 0; b < 4; ++b) bytes.push_back(static_cast<unsigned char>((bits >> (8 * b)) & 0xffu));  // little endian
+      for (int b = 0; b < 4; ++b)
+        bytes.push_back(static_cast<unsigned char>((bits >> (8 * b)) & 0xffu));  // little endian
     }
     ++count;
   }
-  data["points"] = {{"count", count}, {"total", std::max<std::int64_t>(total_samples, static_cast<std::int64_t>(n))},
+  data["points"] = {{"count", count},
+                    {"total", std::max<std::int64_t>(total_samples, static_cast<std::int64_t>(n))},
                     {"base64", base64(bytes)}};
   return fill_page(title, data);
 }

@@ -26,8 +26,8 @@ Problem blocked_swing(const std::string& planner) {
   const Joints goal = deg(-60, 30, 0, 0, 30, 0);
   const CollisionModel bare(robot, {});
   const Vec3 middle = bare.kinematics().flange_position(deg(0, 30, 0, 0, 30, 0));
-  Problem p = make_problem(std::make_shared<CollisionModel>(robot, std::vector<Sphere>{Sphere{middle, 0.08}}), start,
-                           goal);
+  Problem p =
+      make_problem(std::make_shared<CollisionModel>(robot, std::vector<Sphere>{Sphere{middle, 0.08}}), start, goal);
   p.settings.name = planner;
   p.settings.budget.time_limit_s = 5.0;
   p.settings.ompl.first_solution = true;
@@ -63,8 +63,7 @@ TEST_P(EveryOmplPlanner, ReturnsACertifiedPathFromStartExactlyToGoal) {
   }
 }
 
-INSTANTIATE_TEST_SUITE_P(Baselines, EveryOmplPlanner,
-                         ::testing::Values("rrt-connect", "prm", "rrt-star", "bit-star"),
+INSTANTIATE_TEST_SUITE_P(Baselines, EveryOmplPlanner, ::testing::Values("rrt-connect", "prm", "rrt-star", "bit-star"),
                          [](const ::testing::TestParamInfo<std::string>& param) {
                            std::string n = param.param;
                            for (char& c : n) c = c == '-' ? '_' : c;

@@ -118,7 +118,9 @@ TEST(BenchCertification, ACollidingSuccessCountsAsAFailure) {
   };
   const BenchReport report = run_bench(scenes, o);
   ASSERT_EQ(loud.size(), 1u);
-  EXPECT_NE(loud[0].find("trap-000: the planner's path: segment 0 (waypoints 0 to 1) is not collision-free"), std::string::npos) << loud[0];
+  EXPECT_NE(loud[0].find("trap-000: the planner's path: segment 0 (waypoints 0 to 1) is not collision-free"),
+            std::string::npos)
+      << loud[0];
   EXPECT_EQ(report.certification_failures, 1);
   ASSERT_EQ(report.rows.size(), 3u);
   EXPECT_EQ(report.rows[0].successes, 1) << "open: the straight motion is free";

@@ -52,7 +52,8 @@ TEST(CliBench, RunsAFolderAndWritesTheOutputs) {
   ASSERT_EQ(run_apfstar("scenes --count 1 --seed 2 --kind open --out " + scenes).status, 0);
   ASSERT_EQ(run_apfstar("scenes --count 1 --seed 2 --kind trap --out " + scenes).status, 0);
   const std::string out = temp_dir("bench_out");
-  const apfstar::test::Run b = run_apfstar("bench " + scenes + " --planners apf-astar,rrt-connect --time-limit-s 2 --out " + out);
+  const apfstar::test::Run b =
+      run_apfstar("bench " + scenes + " --planners apf-astar,rrt-connect --time-limit-s 2 --out " + out);
   ASSERT_EQ(b.status, 0) << b.err;
   EXPECT_NE(b.out.find("## Targets"), std::string::npos);
   EXPECT_NE(b.out.find("| open | apf-astar |"), std::string::npos);

@@ -39,7 +39,8 @@ void append_line(std::vector<Joints>& path, const Joints& a, const Joints& b, do
 
 double min_clearance(const CollisionModel& model, const std::vector<Joints>& path) {
   double m = std::numeric_limits<double>::infinity();
-  for (std::size_t k = 0; k + 1 < path.size(); ++k) m = std::min(m, check_segment(model, path[k], path[k + 1]).min_clearance_m);
+  for (std::size_t k = 0; k + 1 < path.size(); ++k)
+    m = std::min(m, check_segment(model, path[k], path[k + 1]).min_clearance_m);
   return m;
 }
 
@@ -113,10 +114,11 @@ int reports(const std::string& scenario_file, const std::string& dir) {
   dense.back() = p.goal;
 
   ensure_directory(dir);
-  write_file_atomically(dir + "/apf.json",
-                        report(p, scenario_file, "apf", false, "local_minimum",
-                               "Stuck in a local minimum in front of obstacle 1 (hand-made browser-test fixture).", trapped)
-                            .dump(1));
+  write_file_atomically(
+      dir + "/apf.json",
+      report(p, scenario_file, "apf", false, "local_minimum",
+             "Stuck in a local minimum in front of obstacle 1 (hand-made browser-test fixture).", trapped)
+          .dump(1));
   write_file_atomically(dir + "/apf-astar.json",
                         report(p, scenario_file, "apf-astar", true, "reached",
                                "Reached the goal around the obstacles (hand-made browser-test fixture).", detour)
@@ -144,11 +146,14 @@ int fk(const std::string& scenario_file, std::uint64_t seed, int count) {
     model.geometry(q, g);
     json frames = json::array();
     for (const Frame& f : g.frames) {
-      frames.push_back({{"o", vec(f.origin_m)}, {"x", vec(f.rotation.col(0))}, {"y", vec(f.rotation.col(1))},
+      frames.push_back({{"o", vec(f.origin_m)},
+                        {"x", vec(f.rotation.col(0))},
+                        {"y", vec(f.rotation.col(1))},
                         {"z", vec(f.rotation.col(2))}});
     }
     json caps = json::array();
-    for (std::size_t c = 0; c < model.capsules().size(); ++c) caps.push_back({{"a", vec(g.capsules[c].a_m)}, {"b", vec(g.capsules[c].b_m)}});
+    for (std::size_t c = 0; c < model.capsules().size(); ++c)
+      caps.push_back({{"a", vec(g.capsules[c].a_m)}, {"b", vec(g.capsules[c].b_m)}});
     cases.push_back({{"q", vec(q)}, {"frames", frames}, {"capsules", caps}});
   }
   std::cout << json{{"cases", cases}}.dump() << "\n";

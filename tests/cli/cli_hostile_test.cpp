@@ -45,8 +45,8 @@ TEST(Hostile, EmptyPathWroteIntoTheFilesystemRoot) {
   const Folder f("empty_path");
   const std::string s = f.dir + "/s.yaml";
   std::ofstream(f.dir + "/p.csv") << "q1,q2,q3,q4,q5,q6\n0,0,0,0,0,0\n";
-  const std::vector<std::string> root_files = {"/report.json", "/path.csv",     "/view.html",  "/workspace.csv",
-                                               "/workspace.svg", "/open-000.yaml", "/bench.md", "/paper.md"};
+  const std::vector<std::string> root_files = {"/report.json",   "/path.csv",      "/view.html", "/workspace.csv",
+                                               "/workspace.svg", "/open-000.yaml", "/bench.md",  "/paper.md"};
   std::vector<std::string> absent_before;
   for (const std::string& file : root_files) {
     if (!fs::exists(file)) absent_before.push_back(file);
@@ -74,9 +74,10 @@ TEST(Hostile, EmptyPathWroteIntoTheFilesystemRoot) {
       {"ik --robot '' --position 0.3,0,0.5", "--robot"},
   };
   for (const auto& [args, option] : runs) {
-    expect_refused(run_apfstar(args), "^apfstar: error: " + option +
-                                          ": the path is empty \\(an unset variable\\?\\); give a file or folder name",
-                   args);
+    expect_refused(
+        run_apfstar(args),
+        "^apfstar: error: " + option + ": the path is empty \\(an unset variable\\?\\); give a file or folder name",
+        args);
   }
   EXPECT_FALSE(fs::exists(f.dir + "/o")) << "a refused run wrote its outputs";
   for (const std::string& file : absent_before) EXPECT_FALSE(fs::exists(file)) << file << " was written";
@@ -87,7 +88,8 @@ TEST(Hostile, EmptyPathWroteIntoTheFilesystemRoot) {
 TEST(Hostile, NegativeOrFractionalSeedWrappedSilently) {
   const Folder f("seed");
   const std::string s = f.dir + "/s.yaml";
-  const std::string message = "^apfstar: error: --seed: must be a whole number between 0 and 18446744073709551615, got '";
+  const std::string message =
+      "^apfstar: error: --seed: must be a whole number between 0 and 18446744073709551615, got '";
   for (const char* seed : {"-1", "2.5", "1e3", "18446744073709551616", "-0"}) {
     for (const std::string& command :
          {"plan " + s + " --no-view --out " + f.dir + "/o", "workspace --samples 10 --out " + f.dir + "/o",
@@ -117,8 +119,8 @@ TEST(Hostile, PaperRanWithZeroOrNegativeIterationBudget) {
 TEST(Hostile, EmptyPlannerOrExportFellBackSilently) {
   const Folder f("empty_names");
   const std::string plan = "plan " + f.dir + "/s.yaml --no-view --out " + f.dir + "/o";
-  expect_refused(run_apfstar(plan + " --planner ''"), "^apfstar: error: --planner: unknown planner '' \\(known: apf-astar, apf,",
-                 "--planner ''");
+  expect_refused(run_apfstar(plan + " --planner ''"),
+                 "^apfstar: error: --planner: unknown planner '' \\(known: apf-astar, apf,", "--planner ''");
   expect_refused(run_apfstar(plan + " --export ''"),
                  "^apfstar: error: --export: no format in '' \\(formats: rapid, trajectory-csv, trajectory-json\\)",
                  "--export ''");
@@ -129,10 +131,10 @@ TEST(Hostile, EmptyPlannerOrExportFellBackSilently) {
 TEST(Hostile, BenchRanADuplicatePlannerTwice) {
   const Folder f("bench_twice");
   const std::string bench = "bench --count 1 --out " + f.dir + "/o --planners ";
-  expect_refused(run_apfstar(bench + "apf,apf"), "^apfstar: error: --planners: 'apf' is given twice in 'apf,apf'; name each planner once",
-                 "apf,apf");
-  expect_refused(run_apfstar(bench + "apf,,astar"), "^apfstar: error: --planners: an empty planner name in 'apf,,astar' \\(known: ",
-                 "apf,,astar");
+  expect_refused(run_apfstar(bench + "apf,apf"),
+                 "^apfstar: error: --planners: 'apf' is given twice in 'apf,apf'; name each planner once", "apf,apf");
+  expect_refused(run_apfstar(bench + "apf,,astar"),
+                 "^apfstar: error: --planners: an empty planner name in 'apf,,astar' \\(known: ", "apf,,astar");
   expect_refused(run_apfstar(bench + "''"), "^apfstar: error: --planners: an empty planner name", "''");
   EXPECT_FALSE(fs::exists(f.dir + "/o"));
 }
@@ -143,13 +145,15 @@ TEST(Hostile, BadSecondOutputFoundAfterTheFirstWereWritten) {
   const Folder f("second_output");
   std::ofstream(f.dir + "/file") << "x";
   const std::string ws = "workspace --samples 100 --out " + f.dir + "/o --view " + f.dir + "/file/v.html";
-  expect_refused(run_apfstar(ws), "^apfstar: error: .*file: cannot create the output folder \\(a file of that name exists\\)", ws);
+  expect_refused(run_apfstar(ws),
+                 "^apfstar: error: .*file: cannot create the output folder \\(a file of that name exists\\)", ws);
   EXPECT_FALSE(fs::exists(f.dir + "/o")) << "workspace wrote its CSV and SVG before refusing --view";
   const std::string view = "view " + f.dir + "/s.yaml --figures " + f.dir + "/figs --out " + f.dir + "/file/v.html";
   expect_refused(run_apfstar(view), "^apfstar: error: .*file: cannot create the output folder", view);
   EXPECT_FALSE(fs::exists(f.dir + "/figs")) << "view wrote its figures before refusing --out";
   const std::string plan = "plan " + f.dir + "/s.yaml --out " + f.dir + "/file";
-  expect_refused(run_apfstar(plan), "^apfstar: error: .*file: cannot create the output folder \\(a file of that name exists\\)", plan);
+  expect_refused(run_apfstar(plan),
+                 "^apfstar: error: .*file: cannot create the output folder \\(a file of that name exists\\)", plan);
 }
 
 // #14.8, the same defect in the commands that write many files: a folder in the place of a later
@@ -178,7 +182,8 @@ TEST(Hostile, DanglingSymlinkOutSaidFileExists) {
   const std::string why = ": is a symbolic link to '" + f.dir + "/nowhere', which does not exist \\(a dangling link\\)";
   for (const std::string& args : {"plan " + f.dir + "/s.yaml --no-view --out " + link, "scenes --count 1 --out " + link,
                                   "workspace --samples 10 --out " + link}) {
-    expect_refused(run_apfstar(args), "^apfstar: error: .*link" + why + "; remove it or give another output folder", args);
+    expect_refused(run_apfstar(args), "^apfstar: error: .*link" + why + "; remove it or give another output folder",
+                   args);
   }
   const std::string view = "view " + f.dir + "/s.yaml --out " + link;
   expect_refused(run_apfstar(view), "^apfstar: error: .*link" + why + "; remove it or give another output file", view);
@@ -205,16 +210,20 @@ TEST(Hostile, UnreachableOrientationWasReportedAsReachable) {
   EXPECT_GT(std::stod(m[1]), 1.0);
   EXPECT_LT(std::stod(m[1]), 180.0);
   const auto ik = run_apfstar("ik --position 0.3,0,0.2 --quaternion 1,0,0,0");
-  expect_refused(ik, "^apfstar: error: --quaternion: the orientation cannot be reached at position \\(0.300, 0.000, 0.200\\)",
-                 "ik --quaternion");
+  expect_refused(
+      ik, "^apfstar: error: --quaternion: the orientation cannot be reached at position \\(0.300, 0.000, 0.200\\)",
+      "ik --quaternion");
   EXPECT_NE(ik.err.find("is " + std::string(m[1]) + " deg away"), std::string::npos) << ik.err;
 }
 
 // #14.7: messages were built in a 512-byte buffer: a huge coordinate cut off the reason.
 TEST(Hostile, LongMessageWasCutAt512Bytes) {
   const auto r = run_apfstar("ik --position 1e300,-1e300,1e300");
-  expect_refused(r, "^apfstar: error: --position: position \\(1000000[0-9]{294}\\.000, -1000000[0-9]{294}\\.000, 1000000[0-9]{294}\\.000\\) is [0-9]+\\.[0-9]{3} m from the shoulder, beyond the arm's reach of [0-9.]+ m\n$",
-                 "ik --position 1e300,-1e300,1e300");
+  expect_refused(
+      r,
+      "^apfstar: error: --position: position \\(1000000[0-9]{294}\\.000, -1000000[0-9]{294}\\.000, "
+      "1000000[0-9]{294}\\.000\\) is [0-9]+\\.[0-9]{3} m from the shoulder, beyond the arm's reach of [0-9.]+ m\n$",
+      "ik --position 1e300,-1e300,1e300");
   EXPECT_GT(r.err.size(), 512u);
 }
 
@@ -252,8 +261,9 @@ TEST(Hostile, OutOfMemorySharedExitTwoWithBadInput) {
   if (starts.status != 0) GTEST_SKIP() << "the program does not start within 150 MB here: " << starts.err;
   SCOPED_TRACE("stderr: " + r.err);
   EXPECT_EQ(r.status, 3);
-  EXPECT_EQ(r.err, "apfstar: error: out of memory (exit 3: not a mistake in the input; docs/errors.md, \"Internal "
-                   "errors\")\n");
+  EXPECT_EQ(r.err,
+            "apfstar: error: out of memory (exit 3: not a mistake in the input; docs/errors.md, \"Internal "
+            "errors\")\n");
   EXPECT_FALSE(fs::exists(f.dir + "/o"));
   // The same input is allowed: with the memory it needs it plans.
   const auto ok = run_apfstar("plan " + args);

@@ -66,17 +66,16 @@ TEST_P(Interrupted, WorkspaceLeavesNoHalfWrittenFile) {
   fs::remove_all(dir);
 }
 
-INSTANTIATE_TEST_SUITE_P(Signals, Interrupted, testing::Values(SIGINT, SIGTERM, SIGKILL),
-                         [](const auto& param_info) {
-                           const int p = param_info.param;
-                           return std::string(p == SIGINT ? "SIGINT" : p == SIGTERM ? "SIGTERM" : "SIGKILL");
-                         });
+INSTANTIATE_TEST_SUITE_P(Signals, Interrupted, testing::Values(SIGINT, SIGTERM, SIGKILL), [](const auto& param_info) {
+  const int p = param_info.param;
+  return std::string(p == SIGINT ? "SIGINT" : p == SIGTERM ? "SIGTERM" : "SIGKILL");
+});
 
 TEST(Interrupted, ABenchKilledMidwayWritesNoResults) {
   const std::string dir = test::temp_dir("interrupt_bench");
   const std::string out = dir + "/bench";
-  const test::Spawned s = test::spawn_apfstar(
-      {"bench", "--count", "50", "--planners", "apf-astar,astar", "--quiet", "--out", out});
+  const test::Spawned s =
+      test::spawn_apfstar({"bench", "--count", "50", "--planners", "apf-astar,astar", "--quiet", "--out", out});
   ASSERT_GT(s.pid, 0);
   std::this_thread::sleep_for(std::chrono::milliseconds(1500));
   ASSERT_EQ(::kill(s.pid, SIGINT), 0);

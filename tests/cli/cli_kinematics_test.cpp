@@ -23,8 +23,8 @@ TEST(CliFk, HomeJsonHasTheFlangePositionAndSevenFrames) {
 }
 
 TEST(CliFk, RobotFileIsAccepted) {
-  const auto r = run_apfstar("fk --robot " + test::source_path("robots/irb120.yaml") +
-                             " --joints-deg 0,0,0,0,0,0 --json");
+  const auto r =
+      run_apfstar("fk --robot " + test::source_path("robots/irb120.yaml") + " --joints-deg 0,0,0,0,0,0 --json");
   ASSERT_EQ(r.status, 0) << r.err;
   EXPECT_NEAR(nlohmann::json::parse(r.out)["position"][0].get<double>(), 0.374, 1e-12);
 }
@@ -45,21 +45,20 @@ TEST_P(CliBadInput, ExitsTwoWithOneClearMessage) {
 
 INSTANTIATE_TEST_SUITE_P(
     Catalogue, CliBadInput,
-    ::testing::Values(
-        BadInput{"fk --joints-deg 0,0,x,0,0,0", "--joints-deg: 'x' is not a number"},
-        BadInput{"fk --joints-deg 0,0,0,0,0", "--joints-deg: expected 6 comma-separated numbers, got 5"},
-        BadInput{"fk --joints-deg 0,0,0,0,0,0,0", "expected 6 comma-separated numbers, got 7"},
-        BadInput{"fk --joints-deg nan,0,0,0,0,0", "--joints-deg: 'nan' is not a finite number"},
-        BadInput{"fk --joints-deg 0,0,80,0,0,0", "--joints-deg: joint 3 = 80 deg is outside its limits [-110, 70] deg"},
-        BadInput{"fk --joints-deg 0,0,0,0,0,0 --bogus", "--bogus"},
-        BadInput{"fk", "--joints-deg is required"},
-        BadInput{"fk --robot /nonexistent.yaml --joints-deg 0,0,0,0,0,0",
-                 "/nonexistent.yaml: cannot open the file for reading"},
-        BadInput{"nosuchcommand", "nosuchcommand"},
-        BadInput{"ik --position 2,0,0", "beyond"},
-        BadInput{"ik --position 0.3,0,0.5 --reference-deg 0,0,0", "--reference-deg: expected 6"},
-        BadInput{"workspace --samples 0", "--samples: must be between 1 and"},
-        BadInput{"workspace --samples abc", "--samples"}));
+    ::testing::Values(BadInput{"fk --joints-deg 0,0,x,0,0,0", "--joints-deg: 'x' is not a number"},
+                      BadInput{"fk --joints-deg 0,0,0,0,0", "--joints-deg: expected 6 comma-separated numbers, got 5"},
+                      BadInput{"fk --joints-deg 0,0,0,0,0,0,0", "expected 6 comma-separated numbers, got 7"},
+                      BadInput{"fk --joints-deg nan,0,0,0,0,0", "--joints-deg: 'nan' is not a finite number"},
+                      BadInput{"fk --joints-deg 0,0,80,0,0,0",
+                               "--joints-deg: joint 3 = 80 deg is outside its limits [-110, 70] deg"},
+                      BadInput{"fk --joints-deg 0,0,0,0,0,0 --bogus", "--bogus"},
+                      BadInput{"fk", "--joints-deg is required"},
+                      BadInput{"fk --robot /nonexistent.yaml --joints-deg 0,0,0,0,0,0",
+                               "/nonexistent.yaml: cannot open the file for reading"},
+                      BadInput{"nosuchcommand", "nosuchcommand"}, BadInput{"ik --position 2,0,0", "beyond"},
+                      BadInput{"ik --position 0.3,0,0.5 --reference-deg 0,0,0", "--reference-deg: expected 6"},
+                      BadInput{"workspace --samples 0", "--samples: must be between 1 and"},
+                      BadInput{"workspace --samples abc", "--samples"}));
 
 TEST(CliIk, SolutionsReachThePositionPreferredFirst) {
   const auto r = run_apfstar("ik --position 0.09,-0.335,0.297 --json");

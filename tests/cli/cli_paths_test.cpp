@@ -39,8 +39,8 @@ std::string edited_report(const std::string& dir, const std::function<void(json&
 
 /// export, view and check of the same edited report: export and view refuse it (exit 2, nothing
 /// written) with `message`; check answers `check_status`.
-void expect_refused_everywhere(const std::string& dir, const std::string& report,
-                               const std::string& message, int check_status) {
+void expect_refused_everywhere(const std::string& dir, const std::string& report, const std::string& message,
+                               int check_status) {
   const auto e = run_apfstar("export " + report + " --format rapid --out " + dir + "/program.mod");
   EXPECT_EQ(e.status, 2) << e.out << e.err;
   EXPECT_NE(e.err.find(message), std::string::npos) << e.err;
@@ -55,36 +55,29 @@ void expect_refused_everywhere(const std::string& dir, const std::string& report
 
 TEST(CliPaths, RegressionExportOfAPathBeyondTheJointLimitsIsRefusedByEveryCommand) {
   const std::string dir = planned("paths_limits");
-  const std::string report =
-      edited_report(dir, [](json& path) { path[1][1] = 2.5; });  // joint 2: 143 deg
-  expect_refused_everywhere(
-      dir, report, "edited.json: waypoint 1: joint 2 = 143.239 deg is outside its limits", 2);
+  const std::string report = edited_report(dir, [](json& path) { path[1][1] = 2.5; });  // joint 2: 143 deg
+  expect_refused_everywhere(dir, report, "edited.json: waypoint 1: joint 2 = 143.239 deg is outside its limits", 2);
 }
 
 TEST(CliPaths, RegressionExportOfACollidingPathIsRefusedNamingTheSegmentAndThePair) {
   const std::string dir = planned("paths_collide");
   // Experiment II's straight joint motion from start to goal passes through an obstacle.
-  const std::string report = edited_report(dir, [](json& path) {
-    path = json::array({path.front(), path.back()});
-  });
-  expect_refused_everywhere(
-      dir, report, "edited.json: segment 0 (waypoints 0 to 1) is not collision-free: link '", 1);
+  const std::string report = edited_report(dir, [](json& path) { path = json::array({path.front(), path.back()}); });
+  expect_refused_everywhere(dir, report, "edited.json: segment 0 (waypoints 0 to 1) is not collision-free: link '", 1);
   const auto e = run_apfstar("export " + report + " --format rapid --out -");
   EXPECT_NE(e.err.find("and obstacle "), std::string::npos) << e.err;
 }
 
 TEST(CliPaths, ExportOfAPathFromElsewhereOrShortOfTheGoalIsRefused) {
   const std::string dir = planned("paths_start_goal");
-  const std::string moved =
-      edited_report(dir, [](json& path) { path[0][0] = path[0][0].get<double>() + 0.01; });
+  const std::string moved = edited_report(dir, [](json& path) { path[0][0] = path[0][0].get<double>() + 0.01; });
   const auto a = run_apfstar("export " + moved + " --format rapid --out -");
   EXPECT_EQ(a.status, 2);
   EXPECT_NE(a.err.find("waypoint 0 is not the scenario's start"), std::string::npos) << a.err;
   const std::string shy = edited_report(dir, [](json& path) { path.erase(path.size() - 1); });
   const auto b = run_apfstar("export " + shy + " --format rapid --out -");
   EXPECT_EQ(b.status, 2);
-  EXPECT_NE(b.err.find("m from the goal, beyond the goal tolerance of"), std::string::npos)
-      << b.err;
+  EXPECT_NE(b.err.find("m from the goal, beyond the goal tolerance of"), std::string::npos) << b.err;
   // The same short path is a legitimate view (a plan that stopped early), shown as not reached.
   const auto v = run_apfstar("view " + shy + " --out " + dir + "/v.html");
   EXPECT_EQ(v.status, 0) << v.err;
@@ -96,8 +89,8 @@ TEST(CliPaths, RegressionAReportFolderCopiedAnywhereStillExportsViewsAndChecks) 
   const std::string dir = test::temp_dir("paths_moved");
   fs::create_directories(dir + "/cell");
   fs::copy_file(kExp2, dir + "/cell/exp2.yaml");
-  const std::string plan = "cd '" + dir + "/cell' && " + APFSTAR_BINARY +
-                           " plan exp2.yaml --no-view --out out >/dev/null";
+  const std::string plan =
+      "cd '" + dir + "/cell' && " + APFSTAR_BINARY + " plan exp2.yaml --no-view --out out >/dev/null";
   ASSERT_EQ(std::system(plan.c_str()), 0);
   ASSERT_TRUE(fs::exists(dir + "/cell/out/report.json"));
   fs::rename(dir + "/cell/out", dir + "/moved");
@@ -133,8 +126,7 @@ TEST(CliPaths, ViewAndCheckRefuseAReportWithADuplicateKey) {
 
 TEST(CliPaths, ReportsKeepTheCommandLineSettingsTheyWerePlannedWith) {
   const std::string dir = test::temp_dir("paths_settings");
-  const auto r =
-      run_apfstar("plan " + kExp2 + " --no-view --planner rrt-connect --seed 7 --out " + dir);
+  const auto r = run_apfstar("plan " + kExp2 + " --no-view --planner rrt-connect --seed 7 --out " + dir);
   ASSERT_EQ(r.status, 0) << r.err;
   const json report = json::parse(test::slurp(dir + "/report.json"));
   ASSERT_TRUE(report.contains("scenario_sources"));
@@ -153,10 +145,8 @@ json page_data(const std::string& html) {
 
 TEST(CliPaths, RegressionTheViewerMeasuresWhetherAPathCsvReachesTheGoal) {
   const std::string dir = planned("paths_view_csv");
-  const auto v =
-      run_apfstar("view " + kExp2 + " " + dir + "/plan/path.csv --out " + dir + "/v.html");
-  if (v.status == 0 && v.err.find("no viewer page") != std::string::npos)
-    GTEST_SKIP() << "viewer not built";
+  const auto v = run_apfstar("view " + kExp2 + " " + dir + "/plan/path.csv --out " + dir + "/v.html");
+  if (v.status == 0 && v.err.find("no viewer page") != std::string::npos) GTEST_SKIP() << "viewer not built";
   ASSERT_EQ(v.status, 0) << v.err;
   const json reached = page_data(test::slurp(dir + "/v.html"));
   EXPECT_TRUE(reached["paths"][0]["success"].get<bool>());
@@ -165,18 +155,15 @@ TEST(CliPaths, RegressionTheViewerMeasuresWhetherAPathCsvReachesTheGoal) {
   std::string csv = test::slurp(dir + "/plan/path.csv");
   csv.erase(csv.rfind('\n', csv.size() - 2) + 1);
   write(dir + "/short.csv", csv);
-  ASSERT_EQ(run_apfstar("view " + kExp2 + " " + dir + "/short.csv --out " + dir + "/s.html").status,
-            0);
+  ASSERT_EQ(run_apfstar("view " + kExp2 + " " + dir + "/short.csv --out " + dir + "/s.html").status, 0);
   const json shy = page_data(test::slurp(dir + "/s.html"));
   EXPECT_FALSE(shy["paths"][0]["success"].get<bool>());
-  EXPECT_EQ(shy["paths"][0]["status"].get<std::string>().rfind("not reached (", 0), 0u)
-      << shy["paths"][0]["status"];
+  EXPECT_EQ(shy["paths"][0]["status"].get<std::string>().rfind("not reached (", 0), 0u) << shy["paths"][0]["status"];
 }
 
 TEST(CliPaths, RegressionAGoalInsideTheBaseColumnIsRefusedNamingTheBaseAndTheLink) {
   const std::string dir = test::temp_dir("paths_base");
-  write(dir + "/s.yaml",
-        "start: {joints_deg: [0, 0, 0, 0, 0, 0]}\ngoal: {position: [0, 0, 0.1]}\n");
+  write(dir + "/s.yaml", "start: {joints_deg: [0, 0, 0, 0, 0, 0]}\ngoal: {position: [0, 0, 0.1]}\n");
   const auto r = run_apfstar("plan " + dir + "/s.yaml --no-view --out " + dir + "/out");
   EXPECT_EQ(r.status, 2) << r.out << r.err;
   EXPECT_NE(r.err.find("goal configuration is in collision"), std::string::npos) << r.err;

@@ -22,9 +22,9 @@ TEST(CliPlan, ExperimentTwoWritesACertifiedReportAndPath) {
   ASSERT_EQ(r.status, 0) << r.out << r.err;
   EXPECT_NE(r.out.find("reached the goal"), std::string::npos) << r.out;
   const auto report = nlohmann::json::parse(test::slurp(dir + "/report.json"));
-  for (const char* key : {"success", "planner", "path", "goal_joints", "iterations", "local_minima",
-                          "planning_time_s", "path_length_m", "joint_path_length_rad", "target_error_m",
-                          "min_clearance_m", "message", "raw_path_length_m"}) {
+  for (const char* key :
+       {"success", "planner", "path", "goal_joints", "iterations", "local_minima", "planning_time_s", "path_length_m",
+        "joint_path_length_rad", "target_error_m", "min_clearance_m", "message", "raw_path_length_m"}) {
     EXPECT_TRUE(report.contains(key)) << key;
   }
   EXPECT_TRUE(report["success"].get<bool>());
@@ -58,7 +58,8 @@ TEST(CliPlan, ExperimentTwoReportsTheShortenedPathAndTheRawOne) {
   const auto report = nlohmann::json::parse(test::slurp(dir + "/report.json"));
   ASSERT_TRUE(report.contains("raw"));
   const auto& raw = report["raw"];
-  for (const char* key : {"path", "path_length_m", "joint_path_length_rad", "waypoints", "min_clearance_m", "target_error_m"}) {
+  for (const char* key :
+       {"path", "path_length_m", "joint_path_length_rad", "waypoints", "min_clearance_m", "target_error_m"}) {
     EXPECT_TRUE(raw.contains(key)) << key;
   }
   EXPECT_TRUE(report["shortening"]["applied"].get<bool>());
@@ -75,8 +76,7 @@ TEST(CliPlan, ExperimentTwoReportsTheShortenedPathAndTheRawOne) {
   EXPECT_EQ(report["path"].back(), raw["path"].back());
   EXPECT_EQ(report["path"].back(), report["goal_joints"]);
   EXPECT_GT(report["min_clearance_m"].get<double>(), 0.0);
-  EXPECT_GE(report["min_clearance_m"].get<double>(),
-            std::min(0.01, raw["min_clearance_m"].get<double>()) - 1e-12);
+  EXPECT_GE(report["min_clearance_m"].get<double>(), std::min(0.01, raw["min_clearance_m"].get<double>()) - 1e-12);
 }
 
 // Issue #15: `bench` runs the same pipeline as `plan`, so for the same scene and settings both
@@ -96,8 +96,8 @@ TEST(CliBench, MeasuresThePathPlanReturns) {
       SCOPED_TRACE(scene + " " + planner + raw);
       ASSERT_TRUE(run["success"].get<bool>()) << run["message"];
       const std::string plan_dir = test::temp_dir("bench_same_plan");
-      const auto r = run_apfstar("plan " + scenes + "/" + scene + " --planner " + planner + " --no-view --out " +
-                                 plan_dir + raw);
+      const auto r =
+          run_apfstar("plan " + scenes + "/" + scene + " --planner " + planner + " --no-view --out " + plan_dir + raw);
       ASSERT_EQ(r.status, 0) << r.out << r.err;
       const auto report = nlohmann::json::parse(test::slurp(plan_dir + "/report.json"));
       EXPECT_EQ(run["path_length_m"].get<double>(), report["path_length_m"].get<double>());
@@ -156,7 +156,9 @@ TEST(CliPlan, TheTrajectoryIsTimedAndItsDurationPrinted) {
 }
 
 /// Lines of text (to count the messages on stderr).
-std::size_t lines(const std::string& text) { return static_cast<std::size_t>(std::count(text.begin(), text.end(), '\n')); }
+std::size_t lines(const std::string& text) {
+  return static_cast<std::size_t>(std::count(text.begin(), text.end(), '\n'));
+}
 
 TEST(CliExport, PlanWritesTheExportsAndExportReproducesThemExactly) {
   const std::string dir = test::temp_dir("plan_exports"), other = test::temp_dir("export_again");
@@ -184,11 +186,14 @@ TEST(CliExport, PlanWritesTheExportsAndExportReproducesThemExactly) {
   EXPECT_NE(mod.find(", fine, tool0;\n    ENDPROC\nENDMODULE\n"), std::string::npos) << mod;
   // `export` recomputes each file from the report, byte for byte.
   for (const std::string fmt : {"rapid", "trajectory-csv", "trajectory-json"}) {
-    const std::string name = fmt == "rapid" ? "program.mod" : fmt == "trajectory-csv" ? "trajectory.csv" : "trajectory.json";
+    const std::string name = fmt == "rapid"            ? "program.mod"
+                             : fmt == "trajectory-csv" ? "trajectory.csv"
+                                                       : "trajectory.json";
     const auto e = run_apfstar("export " + dir + "/report.json --format " + fmt + " --out " + other + "/" + name);
     ASSERT_EQ(e.status, 0) << e.err;
     if (fmt == "rapid") {  // the comment names the report it came from
-      EXPECT_EQ(test::slurp(other + "/" + name).substr(mod.find("    ! planner")), mod.substr(mod.find("    ! planner")));
+      EXPECT_EQ(test::slurp(other + "/" + name).substr(mod.find("    ! planner")),
+                mod.substr(mod.find("    ! planner")));
     } else {
       EXPECT_EQ(test::slurp(other + "/" + name), test::slurp(dir + "/" + name)) << fmt;
     }
@@ -249,15 +254,18 @@ TEST_P(CliExportBadInput, ExitsTwoWithOneMessageAndWritesNothing) {
 INSTANTIATE_TEST_SUITE_P(
     Catalogue, CliExportBadInput,
     ::testing::Values(
-        BadExport{"format", "REPORT --format csv", "--format: unknown format 'csv' (formats: rapid, trajectory-csv, trajectory-json)"},
+        BadExport{"format", "REPORT --format csv",
+                  "--format: unknown format 'csv' (formats: rapid, trajectory-csv, trajectory-json)"},
         BadExport{"no_format", "REPORT", "--format is required"},
-        BadExport{"missing", "/nonexistent/report.json --format rapid", "/nonexistent/report.json: cannot open the file"},
+        BadExport{"missing", "/nonexistent/report.json --format rapid",
+                  "/nonexistent/report.json: cannot open the file"},
         BadExport{"not_report", "PATHCSV --format rapid", "not a report.json"},
         BadExport{"failed", "FAILED --format rapid", "success is false: the plan did not reach the goal"},
         BadExport{"speed", "REPORT --format trajectory-csv --speed 0", "--speed: must be between 0.001 and 1, got 0"},
         BadExport{"rate", "REPORT --format trajectory-csv --rate-hz -5", "--rate-hz: must be between 1 and"},
         BadExport{"zone", "REPORT --format rapid --zone z7", "--zone: unknown zone 'z7'"},
-        BadExport{"scenario", "REPORT --format rapid --scenario /nonexistent/s.yaml", "/nonexistent/s.yaml: cannot open"}),
+        BadExport{"scenario", "REPORT --format rapid --scenario /nonexistent/s.yaml",
+                  "/nonexistent/s.yaml: cannot open"}),
     [](const ::testing::TestParamInfo<BadExport>& p) { return std::string(p.param.name); });
 
 TEST(CliExport, AReportFromAnotherSceneIsRefused) {
@@ -285,15 +293,16 @@ TEST(CliPlan, DefaultsKeepFiveMillimetresAndAQuarterOfFullSpeed) {
   std::ofstream(dir + "/s.yaml") << scene;
   for (const std::string planner : {"apf-astar", "rrt-connect"}) {
     const std::string out = dir + "/" + planner;
-    const auto r = run_apfstar("plan " + dir + "/s.yaml --planner " + planner + " --no-view --export rapid --out " + out);
+    const auto r =
+        run_apfstar("plan " + dir + "/s.yaml --planner " + planner + " --no-view --export rapid --out " + out);
     ASSERT_EQ(r.status, 0) << r.out << r.err;
     const auto report = nlohmann::json::parse(test::slurp(out + "/report.json"));
     EXPECT_GE(report["min_clearance_m"].get<double>(), 0.005) << planner;
     EXPECT_GE(report["raw"]["min_clearance_m"].get<double>(), 0.005) << planner;
     EXPECT_EQ(report["trajectory"]["speed_scale"].get<double>(), 0.25);
     // The limits applied are a quarter of the robot file's velocities (250 deg/s for joint 1).
-    EXPECT_NEAR(report["trajectory"]["max_velocity_rad_s"][0].get<double>(),
-                0.25 * 250 * 3.14159265358979323846 / 180, 1e-12);
+    EXPECT_NEAR(report["trajectory"]["max_velocity_rad_s"][0].get<double>(), 0.25 * 250 * 3.14159265358979323846 / 180,
+                1e-12);
     // The RAPID speed data (the trajectory's flange peak, mm/s rounded up) is a quarter of the
     // same path's at full speed: the same motion 4 times slower, its peak found at the 250 Hz
     // samples (4 times denser in the slower one, hence within 2%, not exactly).
@@ -373,8 +382,7 @@ INSTANTIATE_TEST_SUITE_P(
         BadPlan{"planner", "", "--planner nosuch", "unknown planner 'nosuch'"},
         BadPlan{"budget", "", "--max-iterations 0", "--max-iterations: must be between 1 and"},
         BadPlan{"set", "", "--set k_repulsive=abc", "'abc' is not a number"},
-        BadPlan{"outside", "start: {joints_deg: [0,0,0,0,0,0]}\ngoal: {position: [1.5, 0, 0.3]}\n", "",
-                "beyond"},
+        BadPlan{"outside", "start: {joints_deg: [0,0,0,0,0,0]}\ngoal: {position: [1.5, 0, 0.3]}\n", "", "beyond"},
         BadPlan{"start_collides",
                 "start: {joints_deg: [0,0,0,0,0,0]}\ngoal: {joints_deg: [30,0,0,0,0,0]}\n"
                 "obstacles:\n  - {center: [0.374, 0, 0.63], radius: 0.05}\n",
@@ -383,22 +391,24 @@ INSTANTIATE_TEST_SUITE_P(
                 "start: {joints_deg: [0,0,0,0,0,0]}\ngoal: {joints_deg: [90,0,0,0,0,0]}\n"
                 "obstacles:\n  - {center: [0.0, 0.374, 0.63], radius: 0.05}\n",
                 "", "the goal configuration is in collision"},
-        BadPlan{"typo", "start: {joints_deg: [0,0,0,0,0,0]}\ngoal: {joints_deg: [30,0,0,0,0,0]}\nplaner: {}\n",
-                "", "unknown key 'planer'"},
+        BadPlan{"typo", "start: {joints_deg: [0,0,0,0,0,0]}\ngoal: {joints_deg: [30,0,0,0,0,0]}\nplaner: {}\n", "",
+                "unknown key 'planer'"},
         BadPlan{"missing", "", "--set nosuchkey=1", "unknown planner setting 'nosuchkey'"},
         BadPlan{"speed_zero", "", "--speed 0", "--speed: must be between 0.001 and 1, got 0"},
         BadPlan{"speed_fast", "", "--speed 2", "--speed: must be between 0.001 and 1, got 2"},
         BadPlan{"speed_text", "", "--speed fast", "--speed: 'fast' is not a number"},
         BadPlan{"rate_zero", "", "--rate-hz 0", "--rate-hz: must be between 1 and"},
-        BadPlan{"smoothing", "", "--set smoothing_deviation_deg=-1", "smoothing_deviation_deg: must be between 0 and 90"},
-        BadPlan{"export", "", "--export rapid,csv", "--export: unknown format 'csv' (formats: rapid, trajectory-csv, trajectory-json)"},
+        BadPlan{"smoothing", "", "--set smoothing_deviation_deg=-1",
+                "smoothing_deviation_deg: must be between 0 and 90"},
+        BadPlan{"export", "", "--export rapid,csv",
+                "--export: unknown format 'csv' (formats: rapid, trajectory-csv, trajectory-json)"},
         // Issue #14: a trajectory of 10^7 samples and more was sampled without a cap; refused
         // before planning, from the start-to-goal motion alone.
         BadPlan{"TrajectorySamplesPastTheCapAreRefusedBeforePlanning", "", "--speed 0.001 --rate-hz 100000",
                 "the trajectory would have at least "},
-        BadPlan{"TrajectorySamplesPastTheCapAreRefusedForSetToo", "",
-                "--set speed_scale=0.001 --set sample_rate_hz=100000",
-                "more than the limit of 1000000: raise the speed scale (--speed) or lower the sample rate (--rate-hz)"}),
+        BadPlan{
+            "TrajectorySamplesPastTheCapAreRefusedForSetToo", "", "--set speed_scale=0.001 --set sample_rate_hz=100000",
+            "more than the limit of 1000000: raise the speed scale (--speed) or lower the sample rate (--rate-hz)"}),
     [](const ::testing::TestParamInfo<BadPlan>& p) { return std::string(p.param.name); });
 
 TEST(CliPlan, MissingScenarioFileIsExitTwo) {

@@ -57,8 +57,8 @@ TEST(CliUrdf, ExperimentTwoWithTheUrdfRobotReachesTheGoalCollisionFree) {
   const ForwardKinematics fk(irb120());
   EXPECT_LT((fk.flange_position(path.back()) - original.goal.position_m).norm(), 1e-9);
   EXPECT_LT((fk.flange_position(path.front()) - original.start.position_m).norm(), 1e-9);
-  std::printf("Experiment II, URDF robot: %zu waypoints, %.3f m, min clearance %.4f m\n",
-              path.size(), report["path_length_m"].get<double>(), check.min_clearance_m);
+  std::printf("Experiment II, URDF robot: %zu waypoints, %.3f m, min clearance %.4f m\n", path.size(),
+              report["path_length_m"].get<double>(), check.min_clearance_m);
 }
 
 TEST(CliUrdf, FkWithTheUrdfEqualsTheBuiltInRobot) {

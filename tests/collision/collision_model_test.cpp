@@ -35,8 +35,8 @@ double convex_min(F f) {
 // Independent of the closed forms: the distance from a point of one axis to the other axis is
 // convex along each axis, so nested searches find the minimum.
 double sampled_capsule_sphere(const Capsule& c, const Sphere& s) {
-  return convex_min([&](double t) { return (c.a_m + t * (c.b_m - c.a_m) - s.center_m).norm(); }) -
-         c.radius_m - s.radius_m;
+  return convex_min([&](double t) { return (c.a_m + t * (c.b_m - c.a_m) - s.center_m).norm(); }) - c.radius_m -
+         s.radius_m;
 }
 
 double sampled_capsule_capsule(const Capsule& a, const Capsule& b) {
@@ -64,7 +64,7 @@ TEST(CollisionModel, Irb120CapsulesAtHomeSitWhereTheArmIs) {
   const CollisionModel model(irb120(), {});
   LinkGeometry g;
   model.geometry(Joints::Zero(), g);
-  ASSERT_EQ(model.capsules().size(), 4u);  // three links + the base column
+  ASSERT_EQ(model.capsules().size(), 4u);                           // three links + the base column
   EXPECT_LT((g.capsules[0].a_m - Vec3(0, 0, 0.29)).norm(), 1e-15);  // upper arm: shoulder
   EXPECT_LT((g.capsules[0].b_m - Vec3(0, 0, 0.56)).norm(), 1e-15);  // ... to elbow
   EXPECT_LT((g.capsules[1].a_m - Vec3(0, 0, 0.63)).norm(), 1e-15);  // forearm
@@ -118,8 +118,9 @@ TEST(CollisionModel, PairLoopSkipsOnlyPairsBeyondItsLimit) {
     LinkGeometry g;
     model.geometry(q, g);
     const auto exact = [&](const PairIndex& p) {
-      return p.kind == ClosestPair::Kind::kObstacle ? capsule_sphere_distance_m(g.capsules[p.capsule], obstacles[p.other])
-                                                    : capsule_capsule_distance_m(g.capsules[p.capsule], g.capsules[p.other]);
+      return p.kind == ClosestPair::Kind::kObstacle
+                 ? capsule_sphere_distance_m(g.capsules[p.capsule], obstacles[p.other])
+                 : capsule_capsule_distance_m(g.capsules[p.capsule], g.capsules[p.other]);
     };
     double expected = std::numeric_limits<double>::infinity();
     for (const int c : model.obstacle_capsules()) {

@@ -35,8 +35,8 @@ struct SegmentCounts {
 /// free that dense sampling at 0.01 deg finds colliding.
 inline void certify_random_segments(const Robot& robot, std::uint64_t seed, int n, SegmentCounts& out) {
   std::mt19937_64 rng(seed);
-  std::uniform_real_distribution<double> delta(-deg_to_rad(20), deg_to_rad(20)), u(0, 1),
-      rad(0.003, 0.08), offset(-0.15, 0.15);
+  std::uniform_real_distribution<double> delta(-deg_to_rad(20), deg_to_rad(20)), u(0, 1), rad(0.003, 0.08),
+      offset(-0.15, 0.15);
   const int ncaps = static_cast<int>(robot.capsules.size());
   ASSERT_GT(ncaps, 0);
   const CollisionModel probe(robot, {});
@@ -44,7 +44,8 @@ inline void certify_random_segments(const Robot& robot, std::uint64_t seed, int 
   for (int k = 0; k < n; ++k) {
     const Joints a = random_joints(robot, rng);
     Joints b = a;
-    for (int j = 0; j < kDof; ++j) b[j] = std::clamp(a[j] + delta(rng), robot.joints[j].min_rad, robot.joints[j].max_rad);
+    for (int j = 0; j < kDof; ++j)
+      b[j] = std::clamp(a[j] + delta(rng), robot.joints[j].min_rad, robot.joints[j].max_rad);
     LinkGeometry g;
     probe.geometry(a + u(rng) * (b - a), g);
     std::vector<Sphere> obstacles;

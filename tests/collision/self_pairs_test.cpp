@@ -45,9 +45,7 @@ Capsule placed(const FrameSet& f, const LinkCapsule& c) {
 /// Independent of the closed form: the smallest distance between points spaced at most `step_m`
 /// along the two axes, less the radii. It overestimates the true distance by at most step_m.
 double dense_distance_m(const Capsule& a, const Capsule& b, double step_m) {
-  const auto count = [&](const Capsule& c) {
-    return 1 + static_cast<int>(std::ceil((c.b_m - c.a_m).norm() / step_m));
-  };
+  const auto count = [&](const Capsule& c) { return 1 + static_cast<int>(std::ceil((c.b_m - c.a_m).norm() / step_m)); };
   const int na = count(a), nb = count(b);
   double best2 = std::numeric_limits<double>::infinity();
   for (int i = 0; i <= na; ++i) {
@@ -77,11 +75,8 @@ TEST(SelfPairs, Irb120ChecksEveryPairOfBodiesThatCanMeet) {
 // checked.
 TEST(SelfPairs, Irb120ToolIsCheckedAgainstTheBaseAndTheUpperArm) {
   const CollisionModel thick(irb120(), {}, ToolCapsule{0.1, 0.02, 0.0});
-  std::set<NamePair> expected{{"upper_arm", "wrist"},
-                              {"base", "forearm"},
-                              {"base", "wrist"},
-                              {"tool", "upper_arm"},
-                              {"base", "tool"}};
+  std::set<NamePair> expected{
+      {"upper_arm", "wrist"}, {"base", "forearm"}, {"base", "wrist"}, {"tool", "upper_arm"}, {"base", "tool"}};
   EXPECT_EQ(pair_names(thick), expected);
   const CollisionModel slim(irb120(), {}, ToolCapsule{0.1, 0.01, 0.0});
   expected.insert({"forearm", "tool"});
@@ -101,12 +96,10 @@ TEST(SelfPairs, ShippedRobotFileAndUrdfGenerateTheBuiltInList) {
 // contact in every configuration (checking it would refuse them all), a rigid pair's distance
 // never changes.
 TEST(SelfPairs, OmittedPairsAreJoinedOrRigidOverTheWholeJointRange) {
-  for (const Robot& robot :
-       {irb120(), load_robot_file(test::irb120_urdf_path()),
-        parse_urdf_text(test::general_chain_urdf(test::general_chain()), "general.urdf")}) {
+  for (const Robot& robot : {irb120(), load_robot_file(test::irb120_urdf_path()),
+                             parse_urdf_text(test::general_chain_urdf(test::general_chain()), "general.urdf")}) {
     const CollisionModel model(robot, {}, ToolCapsule{0.1, 0.02, 0.0});
-    const std::vector<BodyPair> pairs =
-        classify_body_pairs(robot, model.kinematics(), bodies_of(model));
+    const std::vector<BodyPair> pairs = classify_body_pairs(robot, model.kinematics(), bodies_of(model));
     const FrameSet home = model.kinematics().frames(Joints::Zero());
     int joined = 0;
     std::mt19937_64 rng(17);
@@ -118,8 +111,7 @@ TEST(SelfPairs, OmittedPairsAreJoinedOrRigidOverTheWholeJointRange) {
         const LinkCapsule& b = model.capsules()[p.second].link;
         const double d = capsule_capsule_distance_m(placed(f, a), placed(f, b));
         if (p.kind == BodyPairKind::kJoined) {
-          ASSERT_LE(d, 0.0) << robot.name << ": " << a.name << " and " << b.name
-                            << " part at sample " << n;
+          ASSERT_LE(d, 0.0) << robot.name << ": " << a.name << " and " << b.name << " part at sample " << n;
         } else if (p.kind == BodyPairKind::kRigid) {
           ASSERT_NEAR(d, capsule_capsule_distance_m(placed(home, a), placed(home, b)), 1e-9)
               << a.name << " and " << b.name;
@@ -139,8 +131,7 @@ TEST(SelfPairs, OmittedPairsAreJoinedOrRigidOverTheWholeJointRange) {
 TEST(SelfPairs, NoConfigurationCalledFreeWhileABodyIsInsideAnother) {
   const Robot robot = irb120();
   const CollisionModel model(robot, {}, ToolCapsule{0.1, 0.01, 0.0});
-  const std::vector<BodyPair> pairs =
-      classify_body_pairs(robot, model.kinematics(), bodies_of(model));
+  const std::vector<BodyPair> pairs = classify_body_pairs(robot, model.kinematics(), bodies_of(model));
   constexpr double kStep = 0.002;
   std::mt19937_64 rng(23);
   int free = 0, colliding = 0;
@@ -176,8 +167,7 @@ TEST(SelfPairs, GoalInsideTheBaseColumnCollidesWithTheBase) {
   for (int n = 0; n < test::scaled(20000); ++n) {
     const ClosestPair p = model.closest(test::random_joints(irb120(), rng));
     if (p.distance_m > 0 || p.kind != ClosestPair::Kind::kSelf) continue;
-    const std::string a = model.capsules()[p.capsule].link.name,
-                      b = model.capsules()[p.other].link.name;
+    const std::string a = model.capsules()[p.capsule].link.name, b = model.capsules()[p.other].link.name;
     base_hits += a == "base" || b == "base" ? 1 : 0;
   }
   EXPECT_GT(base_hits, 0);

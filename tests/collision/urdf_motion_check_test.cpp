@@ -6,17 +6,15 @@
 #include <random>
 
 #include "apfstar/collision/motion_check.hpp"
-#include "collision/segment_cases.hpp"
 #include "apfstar/io/urdf_file.hpp"
+#include "collision/segment_cases.hpp"
 #include "robot/urdf_fixtures.hpp"
 #include "test_support.hpp"
 
 namespace apfstar {
 namespace {
 
-Robot general_robot() {
-  return parse_urdf_text(test::general_chain_urdf(test::general_chain()), "general.urdf");
-}
+Robot general_robot() { return parse_urdf_text(test::general_chain_urdf(test::general_chain()), "general.urdf"); }
 
 double line_distance(const Vec3& x, const JointAxis& a) {
   const Vec3 w = x - a.point_m;
@@ -62,8 +60,8 @@ void expect_never_free_when_dense_collides(const Robot& robot, std::uint64_t see
   // Both outcomes well represented, or the test proves little.
   EXPECT_GT(c.certified_free, n / 10);
   EXPECT_GT(c.dense_colliding, n / 10);
-  std::printf("%s: %d of %d segments certified free, %d colliding by dense sampling\n",
-              robot.name.c_str(), c.certified_free, n, c.dense_colliding);
+  std::printf("%s: %d of %d segments certified free, %d colliding by dense sampling\n", robot.name.c_str(),
+              c.certified_free, n, c.dense_colliding);
 }
 
 TEST(UrdfMotionCheck, Irb120UrdfNeverCallsFreeWhatDenseSamplingFindsColliding) {

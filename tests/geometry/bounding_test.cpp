@@ -129,8 +129,7 @@ std::vector<Vec3> random_point_set(std::mt19937_64& rng, int n, int kind) {
         if (i < m)
           pts.push_back(origin + uniform_box(rng, 1.0));
         else
-          pts.push_back(
-              pts[static_cast<std::size_t>(std::uniform_int_distribution<int>(0, m - 1)(rng))]);
+          pts.push_back(pts[static_cast<std::size_t>(std::uniform_int_distribution<int>(0, m - 1)(rng))]);
         break;
       }
     }
@@ -144,9 +143,8 @@ std::vector<Vec3> random_point_set(std::mt19937_64& rng, int n, int kind) {
 std::array<Vec3, 8> corners(const Box& b) {
   std::array<Vec3, 8> c;
   for (int i = 0; i < 8; ++i) {
-    c[static_cast<std::size_t>(i)] =
-        Vec3((i & 1) ? b.max_m.x() : b.min_m.x(), (i & 2) ? b.max_m.y() : b.min_m.y(),
-             (i & 4) ? b.max_m.z() : b.min_m.z());
+    c[static_cast<std::size_t>(i)] = Vec3((i & 1) ? b.max_m.x() : b.min_m.x(), (i & 2) ? b.max_m.y() : b.min_m.y(),
+                                          (i & 4) ? b.max_m.z() : b.min_m.z());
   }
   return c;
 }
@@ -199,8 +197,7 @@ TEST(BoundingSphereOfBox, PrintedEq3WithMaxPlusMinWouldBeWrongFarFromTheOrigin) 
   EXPECT_EQ(printed_radius(centred), 0.0);
   for (const Vec3& c : corners(centred)) {
     EXPECT_GT((c - bounding_sphere(centred).center_m).norm(), printed_radius(centred));
-    EXPECT_NEAR((c - bounding_sphere(centred).center_m).norm(), bounding_sphere(centred).radius_m,
-                1e-15);
+    EXPECT_NEAR((c - bounding_sphere(centred).center_m).norm(), bounding_sphere(centred).radius_m, 1e-15);
   }
 }
 
@@ -327,9 +324,9 @@ TEST(MinimalEnclosingSphere, MatchesBruteForceOnSmallRandomSets) {
     if (!(std::abs(got.radius_m - ref.radius_m) <= kTol) || !(excess <= kTol) ||
         !((got.center_m - ref.center_m).norm() <= 1e-5)) {
       if (++failures <= 10) {
-        ADD_FAILURE() << "kind " << k << " n " << pts.size() << ": radius " << got.radius_m
-                      << " brute force " << ref.radius_m << " centre distance "
-                      << (got.center_m - ref.center_m).norm() << " worst excess " << excess;
+        ADD_FAILURE() << "kind " << k << " n " << pts.size() << ": radius " << got.radius_m << " brute force "
+                      << ref.radius_m << " centre distance " << (got.center_m - ref.center_m).norm() << " worst excess "
+                      << excess;
       }
     }
   }
@@ -344,8 +341,7 @@ TEST(MinimalEnclosingSphere, DoesNotDependOnTheSeed) {
     const Sphere b = minimal_enclosing_sphere(pts, 0xDEADBEEF);
     EXPECT_NEAR(a.radius_m, b.radius_m, 1e-12) << k;
     EXPECT_LE((a.center_m - b.center_m).norm(), 1e-6) << k;
-    EXPECT_EQ(mes(pts).radius_m,
-              minimal_enclosing_sphere(pts, kMinimalEnclosingSphereSeed).radius_m);
+    EXPECT_EQ(mes(pts).radius_m, minimal_enclosing_sphere(pts, kMinimalEnclosingSphereSeed).radius_m);
   }
 }
 
@@ -389,8 +385,7 @@ TEST(MinimalEnclosingSphere, AMillionSortedPointsDoNotOverflowTheStack) {
 
 TEST(MinimalSphereBruteForceReference, FindsKnownMinimalSpheres) {
   // The reference itself must be right, or the comparison above proves nothing.
-  const Sphere tetra =
-      brute_force_minimal_sphere({{1, 1, 1}, {1, -1, -1}, {-1, 1, -1}, {-1, -1, 1}});
+  const Sphere tetra = brute_force_minimal_sphere({{1, 1, 1}, {1, -1, -1}, {-1, 1, -1}, {-1, -1, 1}});
   EXPECT_NEAR(tetra.radius_m, std::sqrt(3.0), 1e-12);
   EXPECT_LE(tetra.center_m.norm(), 1e-12);
   // Obtuse triangle: the longest side's diameter sphere, not the circumcircle.

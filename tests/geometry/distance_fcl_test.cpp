@@ -23,7 +23,6 @@
 #include <string>
 
 #include "apfstar/geometry/distance.hpp"
-
 #include "fcl_shapes.hpp"
 #include "geometry/geometry_random.hpp"
 #include "test_support.hpp"
@@ -39,7 +38,6 @@ using test::random_unit;
 using test::record;
 using test::scaled;
 using test::uniform_box;
-
 
 constexpr double kTol = 1e-9;  // metres
 constexpr double kEps = std::numeric_limits<double>::epsilon();
@@ -67,7 +65,6 @@ constexpr double kNearlyParallelSin = 1e-5;
 /// loses accuracy when b - a is nearly opposite to +z), so FCL's capsule axis is ours to
 /// rounding.
 
-
 struct FclAnswer {
   double distance;
   Vec3 p1, p2;  // nearest points, world frame
@@ -79,8 +76,7 @@ FclAnswer fcl_capsule_sphere(const Capsule& c, const Sphere& s) {
   fcl::DistanceRequestd request;
   request.enable_nearest_points = true;
   fcl::DistanceResultd result;
-  const double d =
-      fcl::distance(&cap, capsule_transform(c), &sph, translation(s.center_m), request, result);
+  const double d = fcl::distance(&cap, capsule_transform(c), &sph, translation(s.center_m), request, result);
   return {d, result.nearest_points[0], result.nearest_points[1]};
 }
 
@@ -90,8 +86,7 @@ FclAnswer fcl_capsule_capsule(const Capsule& c1, const Capsule& c2) {
   fcl::DistanceRequestd request;
   request.enable_nearest_points = true;
   fcl::DistanceResultd result;
-  const double d =
-      fcl::distance(&cap1, capsule_transform(c1), &cap2, capsule_transform(c2), request, result);
+  const double d = fcl::distance(&cap1, capsule_transform(c1), &cap2, capsule_transform(c2), request, result);
   return {d, result.nearest_points[0], result.nearest_points[1]};
 }
 
@@ -117,12 +112,10 @@ double sin_angle(const Capsule& c1, const Capsule& c2) {
 /// (1e-12 .. 1e-1 rad), 5 crossing and 6 nearly parallel crossing (both lifted apart along the
 /// common normal by 1e-12 .. 1e-2 m), 7 shared end point lifted apart; 5 % zero-length axes.
 /// nearly_parallel_only draws kinds 2, 3, 4 and 6 only, with angles below 1e-5 rad.
-void random_axis_pair(std::mt19937_64& rng, Capsule& c1, Capsule& c2,
-                      bool nearly_parallel_only = false) {
+void random_axis_pair(std::mt19937_64& rng, Capsule& c1, Capsule& c2, bool nearly_parallel_only = false) {
   static constexpr int kParallelKinds[] = {2, 3, 4, 6};
-  const int kind = nearly_parallel_only
-                       ? kParallelKinds[std::uniform_int_distribution<int>(0, 3)(rng)]
-                       : std::uniform_int_distribution<int>(0, 7)(rng);
+  const int kind = nearly_parallel_only ? kParallelKinds[std::uniform_int_distribution<int>(0, 3)(rng)]
+                                        : std::uniform_int_distribution<int>(0, 7)(rng);
   const double max_angle_exp = nearly_parallel_only ? -5.0 : -1.0;
   const Vec3 origin = uniform_box(rng, 2.0);
   random_axis(rng, origin, c1.a_m, c1.b_m);
@@ -149,8 +142,7 @@ void random_axis_pair(std::mt19937_64& rng, Capsule& c1, Capsule& c2,
       break;
     case 5:
     case 6: {  // crossing, and nearly parallel crossing; lifted off along the common normal
-      u2 = kind == 6 ? nearly_parallel(rng, u1, -12.0, std::min(-2.0, max_angle_exp))
-                     : random_unit(rng);
+      u2 = kind == 6 ? nearly_parallel(rng, u1, -12.0, std::min(-2.0, max_angle_exp)) : random_unit(rng);
       const Vec3 x = c1.a_m + u01(rng) * d1;
       const Vec3 n = u1.cross(u2).normalized();
       c2.a_m = x - u01(rng) * len2 * u2 + log_uniform(rng, -12.0, -2.0) * n;
@@ -168,8 +160,8 @@ void random_axis_pair(std::mt19937_64& rng, Capsule& c1, Capsule& c2,
 /// from ~1e-9 relative (nearly touching) to the whole axis distance, and at least 1e-12 m.
 double radii_share(std::mt19937_64& rng, double axis_distance) {
   std::uniform_real_distribution<double> u01(0.0, 1.0);
-  const double share = std::bernoulli_distribution(0.2)(rng) ? 1.0 - log_uniform(rng, -9.0, -1.0)
-                                                             : u01(rng) * (1.0 - 1e-9);
+  const double share =
+      std::bernoulli_distribution(0.2)(rng) ? 1.0 - log_uniform(rng, -9.0, -1.0) : u01(rng) * (1.0 - 1e-9);
   return std::min(share, 1.0 - 1e-12 / axis_distance);
 }
 
@@ -199,8 +191,7 @@ TEST(CapsuleSphereDistanceVsFcl, AgreesOnRandomSeparatedPairs) {
         centre = cap.a_m + u01(rng) * axis + log_uniform(rng, -6.0, -1.0) * random_unit(rng);
         break;
       default:  // close to an end point
-        centre =
-            (u01(rng) < 0.5 ? cap.a_m : cap.b_m) + log_uniform(rng, -6.0, 0.0) * random_unit(rng);
+        centre = (u01(rng) < 0.5 ? cap.a_m : cap.b_m) + log_uniform(rng, -6.0, 0.0) * random_unit(rng);
         break;
     }
     const double axis_distance = point_segment_distance(cap.a_m, cap.b_m, centre);
@@ -223,10 +214,9 @@ TEST(CapsuleSphereDistanceVsFcl, AgreesOnRandomSeparatedPairs) {
     if (!(err <= kTol) || !(fcl.distance > 0.0) || !points_agree ||
         !(std::abs(capsule_sphere_distance_m(cap, sph) - ours.distance_m) <= 1e-14)) {
       if (++failures <= 10) {
-        ADD_FAILURE() << "capsule a=" << cap.a_m.transpose() << " b=" << cap.b_m.transpose()
-                      << " r=" << cap.radius_m << " sphere c=" << centre.transpose()
-                      << " r=" << sph.radius_m << "\n  ours " << ours.distance_m << " fcl "
-                      << fcl.distance << " points agree " << points_agree;
+        ADD_FAILURE() << "capsule a=" << cap.a_m.transpose() << " b=" << cap.b_m.transpose() << " r=" << cap.radius_m
+                      << " sphere c=" << centre.transpose() << " r=" << sph.radius_m << "\n  ours " << ours.distance_m
+                      << " fcl " << fcl.distance << " points agree " << points_agree;
       }
     }
   }
@@ -237,8 +227,7 @@ TEST(CapsuleSphereDistanceVsFcl, AgreesOnRandomSeparatedPairs) {
 /// Runs n random separated capsule pairs of one class through ours and FCL; tolerance(c1, c2)
 /// is the allowed disagreement. Returns the worst disagreement.
 template <class Tolerance>
-double compare_capsule_pairs_with_fcl(std::uint64_t seed, int n, bool nearly_parallel,
-                                      const Tolerance& tolerance) {
+double compare_capsule_pairs_with_fcl(std::uint64_t seed, int n, bool nearly_parallel, const Tolerance& tolerance) {
   std::mt19937_64 rng(seed);
   std::uniform_real_distribution<double> u01(0.0, 1.0);
   int failures = 0;
@@ -266,19 +255,16 @@ double compare_capsule_pairs_with_fcl(std::uint64_t seed, int n, bool nearly_par
     const double tol = tolerance(c1, c2);
     worst = std::max(worst, err);
     // FCL's witness points: |p1 - p2| is the distance, each on its own capsule's surface.
-    const bool witnesses_consistent =
-        std::abs((fcl.p1 - fcl.p2).norm() - fcl.distance) <= kTol &&
-        std::abs(point_segment_distance(c1.a_m, c1.b_m, fcl.p1) - c1.radius_m) <= tol &&
-        std::abs(point_segment_distance(c2.a_m, c2.b_m, fcl.p2) - c2.radius_m) <= tol;
+    const bool witnesses_consistent = std::abs((fcl.p1 - fcl.p2).norm() - fcl.distance) <= kTol &&
+                                      std::abs(point_segment_distance(c1.a_m, c1.b_m, fcl.p1) - c1.radius_m) <= tol &&
+                                      std::abs(point_segment_distance(c2.a_m, c2.b_m, fcl.p2) - c2.radius_m) <= tol;
     if (!(err <= tol) || !(fcl.distance > 0.0) || !witnesses_consistent ||
         !(std::abs(capsule_capsule_distance_m(c1, c2) - ours.distance_m) <= 1e-14)) {
       if (++failures <= 10) {
-        ADD_FAILURE() << "c1 a=" << c1.a_m.transpose() << " b=" << c1.b_m.transpose()
-                      << " r=" << c1.radius_m << " | c2 a=" << c2.a_m.transpose()
-                      << " b=" << c2.b_m.transpose() << " r=" << c2.radius_m << "\n  ours "
-                      << ours.distance_m << " fcl " << fcl.distance << " sin(angle) "
-                      << sin_angle(c1, c2) << " tolerance " << tol << " witnesses consistent "
-                      << witnesses_consistent;
+        ADD_FAILURE() << "c1 a=" << c1.a_m.transpose() << " b=" << c1.b_m.transpose() << " r=" << c1.radius_m
+                      << " | c2 a=" << c2.a_m.transpose() << " b=" << c2.b_m.transpose() << " r=" << c2.radius_m
+                      << "\n  ours " << ours.distance_m << " fcl " << fcl.distance << " sin(angle) "
+                      << sin_angle(c1, c2) << " tolerance " << tol << " witnesses consistent " << witnesses_consistent;
       }
     }
   }
@@ -292,8 +278,8 @@ TEST(CapsuleCapsuleDistanceVsFcl, AgreesWithin1e9OnRandomSeparatedPairs) {
   // FclCapsuleCapsuleIsInexactForNearlyParallelAxes for why). Crossing axes lifted apart by as
   // little as 1e-12 m, nearly parallel axes down to 1e-5 rad, zero-length axes and nearly
   // touching surfaces are all in.
-  const double worst = compare_capsule_pairs_with_fcl(
-      271828, scaled(100000), false, [](const Capsule&, const Capsule&) { return kTol; });
+  const double worst = compare_capsule_pairs_with_fcl(271828, scaled(100000), false,
+                                                      [](const Capsule&, const Capsule&) { return kTol; });
   record("worst_error_m", worst);
 }
 
@@ -303,8 +289,8 @@ TEST(CapsuleCapsuleDistanceVsFcl, AgreesWithinFclsOwnErrorBoundOnNearlyParallelA
   // axes (where FCL is exact again), at most ~1e-7 m near 2e-8 rad. This still catches any
   // real disagreement; our own accuracy on these classes is checked against brute force at
   // 1e-9 in distance_test.
-  const double worst = compare_capsule_pairs_with_fcl(
-      161803, scaled(100000), true, [](const Capsule& c1, const Capsule& c2) {
+  const double worst =
+      compare_capsule_pairs_with_fcl(161803, scaled(100000), true, [](const Capsule& c1, const Capsule& c2) {
         const double lmax = std::max((c1.b_m - c1.a_m).norm(), (c2.b_m - c2.a_m).norm());
         return kTol + fcl_error_bound(lmax, sin_angle(c1, c2));
       });

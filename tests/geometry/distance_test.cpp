@@ -30,7 +30,6 @@ using test::record;
 using test::scaled;
 using test::uniform_box;
 
-
 constexpr double kTol = 1e-9;  // metres: the required agreement with the reference
 
 // ---------------------------------------------------------------------------------------------
@@ -111,8 +110,7 @@ double brute_segment_distance(const Vec3& a0, const Vec3& a1, const Vec3& b0, co
       best = std::min(best, d(i / double(kGrid), j / double(kGrid)));
     }
   }
-  const double nested =
-      golden_min([&](double s) { return golden_min([&](double t) { return d(s, t); }); });
+  const double nested = golden_min([&](double s) { return golden_min([&](double t) { return d(s, t); }); });
   return std::min(best, nested);
 }
 
@@ -199,8 +197,7 @@ std::string describe(const SegmentPair& p) {
     std::snprintf(buf, sizeof buf, "(%.17g, %.17g, %.17g)", x.x(), x.y(), x.z());
     return std::string(buf);
   };
-  return "kind " + std::to_string(p.kind) + ": a0=" + v(p.a0) + " a1=" + v(p.a1) +
-         " b0=" + v(p.b0) + " b1=" + v(p.b1);
+  return "kind " + std::to_string(p.kind) + ": a0=" + v(p.a0) + " a1=" + v(p.a1) + " b0=" + v(p.b0) + " b1=" + v(p.b1);
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -220,17 +217,15 @@ TEST(SegmentSegmentClosest, AgreesWithBruteForceOnRandomPairs) {
     const double err = std::abs(got.distance_m - ref);
     worst = std::max(worst, err);
     // The parameters, points and distance must be mutually consistent.
-    const bool consistent =
-        got.s >= 0.0 && got.s <= 1.0 && got.t >= 0.0 && got.t <= 1.0 &&
-        (got.on_first_m - (p.a0 + got.s * (p.a1 - p.a0))).norm() <= 1e-12 &&
-        (got.on_second_m - (p.b0 + got.t * (p.b1 - p.b0))).norm() <= 1e-12 &&
-        std::abs((got.on_first_m - got.on_second_m).norm() - got.distance_m) <= 1e-12;
+    const bool consistent = got.s >= 0.0 && got.s <= 1.0 && got.t >= 0.0 && got.t <= 1.0 &&
+                            (got.on_first_m - (p.a0 + got.s * (p.a1 - p.a0))).norm() <= 1e-12 &&
+                            (got.on_second_m - (p.b0 + got.t * (p.b1 - p.b0))).norm() <= 1e-12 &&
+                            std::abs((got.on_first_m - got.on_second_m).norm() - got.distance_m) <= 1e-12;
     const double value_only = segment_segment_distance(p.a0, p.a1, p.b0, p.b1);
     if (!(err <= kTol) || !consistent || !(std::abs(value_only - got.distance_m) <= 1e-14)) {
       if (++failures <= 10) {
-        ADD_FAILURE() << describe(p) << "\n  ours " << got.distance_m << " (s=" << got.s
-                      << ", t=" << got.t << ") brute force " << ref << " value-only " << value_only
-                      << " consistent " << consistent;
+        ADD_FAILURE() << describe(p) << "\n  ours " << got.distance_m << " (s=" << got.s << ", t=" << got.t
+                      << ") brute force " << ref << " value-only " << value_only << " consistent " << consistent;
       }
     }
   }
@@ -245,10 +240,8 @@ TEST(SegmentSegmentClosest, IsSymmetricInItsArguments) {
   for (int i = 0; i < n; ++i) {
     const SegmentPair p = random_segment_pair(rng);
     const double d = segment_segment_closest(p.a0, p.a1, p.b0, p.b1).distance_m;
-    ASSERT_NEAR(segment_segment_closest(p.b0, p.b1, p.a0, p.a1).distance_m, d, 1e-12)
-        << describe(p);
-    ASSERT_NEAR(segment_segment_closest(p.a1, p.a0, p.b1, p.b0).distance_m, d, 1e-12)
-        << describe(p);
+    ASSERT_NEAR(segment_segment_closest(p.b0, p.b1, p.a0, p.a1).distance_m, d, 1e-12) << describe(p);
+    ASSERT_NEAR(segment_segment_closest(p.a1, p.a0, p.b1, p.b0).distance_m, d, 1e-12) << describe(p);
   }
 }
 
@@ -282,20 +275,17 @@ TEST(CapsuleSphereDistance, AgreesWithBruteForceOnRandomPairs) {
         break;
     }
     const Sphere sph{centre, radius(rng)};
-    const double ref =
-        brute_point_segment_distance(cap.a_m, cap.b_m, centre) - cap.radius_m - sph.radius_m;
+    const double ref = brute_point_segment_distance(cap.a_m, cap.b_m, centre) - cap.radius_m - sph.radius_m;
     const SurfaceDistance got = capsule_sphere_distance(cap, sph);
     const double fast = capsule_sphere_distance_m(cap, sph);
     const double u = closest_parameter_on_segment(cap.a_m, cap.b_m, centre);
-    const bool consistent = got.on_second_m == centre && u >= 0.0 && u <= 1.0 &&
-                            (got.on_first_m - (cap.a_m + u * axis)).norm() <= 1e-12 &&
-                            std::abs((got.on_first_m - centre).norm() - cap.radius_m -
-                                     sph.radius_m - got.distance_m) <= 1e-12;
-    if (!(std::abs(got.distance_m - ref) <= kTol) || !(std::abs(fast - got.distance_m) <= 1e-14) ||
-        !consistent) {
+    const bool consistent =
+        got.on_second_m == centre && u >= 0.0 && u <= 1.0 && (got.on_first_m - (cap.a_m + u * axis)).norm() <= 1e-12 &&
+        std::abs((got.on_first_m - centre).norm() - cap.radius_m - sph.radius_m - got.distance_m) <= 1e-12;
+    if (!(std::abs(got.distance_m - ref) <= kTol) || !(std::abs(fast - got.distance_m) <= 1e-14) || !consistent) {
       if (++failures <= 10) {
-        ADD_FAILURE() << describe(seg) << " centre " << centre.transpose() << "\n  ours "
-                      << got.distance_m << " fast " << fast << " brute force " << ref;
+        ADD_FAILURE() << describe(seg) << " centre " << centre.transpose() << "\n  ours " << got.distance_m << " fast "
+                      << fast << " brute force " << ref;
       }
     }
   }
@@ -320,10 +310,18 @@ TEST(CapsuleSphereAxis2, EqualsTheOneByOneDistanceBitForBitOnRandomBatches) {
     for (int k = 0; k < first + count; ++k) {
       Vec3 centre;
       switch (kind_dist(rng)) {
-        case 0: centre = cap.a_m + along(rng) * axis; break;  // on the axis line
-        case 1: centre = std::bernoulli_distribution(0.5)(rng) ? cap.a_m : cap.b_m; break;
-        case 2: centre = cap.a_m + along(rng) * axis + log_uniform(rng, -9.0, 0.0) * random_unit(rng); break;
-        default: centre = uniform_box(rng, 2.0); break;
+        case 0:
+          centre = cap.a_m + along(rng) * axis;
+          break;  // on the axis line
+        case 1:
+          centre = std::bernoulli_distribution(0.5)(rng) ? cap.a_m : cap.b_m;
+          break;
+        case 2:
+          centre = cap.a_m + along(rng) * axis + log_uniform(rng, -9.0, 0.0) * random_unit(rng);
+          break;
+        default:
+          centre = uniform_box(rng, 2.0);
+          break;
       }
       spheres.push_back({centre, radius(rng)});
     }
@@ -335,8 +333,8 @@ TEST(CapsuleSphereAxis2, EqualsTheOneByOneDistanceBitForBitOnRandomBatches) {
       const double got = std::sqrt(axis2[k]) - cap.radius_m - s.radius_m;
       ++compared;
       if (!(got == capsule_sphere_distance_m(cap, s)) && ++failures <= 10) {
-        ADD_FAILURE() << describe(seg) << " centre " << s.center_m.transpose() << ": batch " << got
-                      << ", one by one " << capsule_sphere_distance_m(cap, s);
+        ADD_FAILURE() << describe(seg) << " centre " << s.center_m.transpose() << ": batch " << got << ", one by one "
+                      << capsule_sphere_distance_m(cap, s);
       }
     }
   }
@@ -355,15 +353,13 @@ TEST(CapsuleCapsuleDistance, AgreesWithBruteForceOnRandomPairs) {
     const double ref = brute_segment_distance(p.a0, p.a1, p.b0, p.b1) - c1.radius_m - c2.radius_m;
     const SurfaceDistance got = capsule_capsule_distance(c1, c2);
     const double fast = capsule_capsule_distance_m(c1, c2);
-    const bool consistent = std::abs((got.on_first_m - got.on_second_m).norm() - c1.radius_m -
-                                     c2.radius_m - got.distance_m) <= 1e-12 &&
-                            point_segment_distance(c1.a_m, c1.b_m, got.on_first_m) <= 1e-12 &&
-                            point_segment_distance(c2.a_m, c2.b_m, got.on_second_m) <= 1e-12;
-    if (!(std::abs(got.distance_m - ref) <= kTol) || !(std::abs(fast - got.distance_m) <= 1e-14) ||
-        !consistent) {
+    const bool consistent =
+        std::abs((got.on_first_m - got.on_second_m).norm() - c1.radius_m - c2.radius_m - got.distance_m) <= 1e-12 &&
+        point_segment_distance(c1.a_m, c1.b_m, got.on_first_m) <= 1e-12 &&
+        point_segment_distance(c2.a_m, c2.b_m, got.on_second_m) <= 1e-12;
+    if (!(std::abs(got.distance_m - ref) <= kTol) || !(std::abs(fast - got.distance_m) <= 1e-14) || !consistent) {
       if (++failures <= 10) {
-        ADD_FAILURE() << describe(p) << "\n  ours " << got.distance_m << " fast " << fast
-                      << " brute force " << ref;
+        ADD_FAILURE() << describe(p) << "\n  ours " << got.distance_m << " fast " << fast << " brute force " << ref;
       }
     }
   }
@@ -394,9 +390,7 @@ TEST(DistanceBruteForceReference, FindsKnownMinimaIncludingInteriorAndCornerOnes
   EXPECT_NEAR(brute_segment_distance({0, 0, 0}, {1, 0, 0}, {2, 0, 0}, {3, 1, 0}), 1.0, 1e-12);
   // A long narrow valley: nearly parallel, crossing in the middle.
   const double tn = std::tan(1e-7);
-  EXPECT_NEAR(
-      brute_segment_distance({0, 0, 0}, {1, 0, 0}, {0, -0.5 * tn, 2e-3}, {1, 0.5 * tn, 2e-3}), 2e-3,
-      1e-12);
+  EXPECT_NEAR(brute_segment_distance({0, 0, 0}, {1, 0, 0}, {0, -0.5 * tn, 2e-3}, {1, 0.5 * tn, 2e-3}), 2e-3, 1e-12);
   EXPECT_NEAR(brute_point_segment_distance({0, 0, 0}, {2, 0, 0}, {0.7, 3, 4}), 5.0, 1e-12);
 }
 
@@ -527,16 +521,14 @@ TEST(SegmentSegmentClosest, PathologicalInputsNeverProduceNaN) {
   for (const auto& c : cases) {
     const auto r = segment_segment_closest(c[0], c[1], c[2], c[3]);
     EXPECT_TRUE(std::isfinite(r.distance_m) && std::isfinite(r.s) && std::isfinite(r.t))
-        << c[0].transpose() << " | " << c[1].transpose() << " | " << c[2].transpose() << " | "
-        << c[3].transpose();
+        << c[0].transpose() << " | " << c[1].transpose() << " | " << c[2].transpose() << " | " << c[3].transpose();
     EXPECT_TRUE(r.on_first_m.allFinite() && r.on_second_m.allFinite());
     EXPECT_GE(r.s, 0.0);
     EXPECT_LE(r.s, 1.0);
     EXPECT_GE(r.t, 0.0);
     EXPECT_LE(r.t, 1.0);
   }
-  EXPECT_EQ(segment_segment_closest(cases[4][0], cases[4][1], cases[4][2], cases[4][3]).distance_m,
-            0.0);
+  EXPECT_EQ(segment_segment_closest(cases[4][0], cases[4][1], cases[4][2], cases[4][3]).distance_m, 0.0);
 }
 
 TEST(ClosestParameterOnSegment, ZeroLengthSegmentGivesZero) {
@@ -576,8 +568,7 @@ TEST(CapsuleSphereDistance, SphereCentreInsideTheCapsuleGivesNegativeDistance) {
   // Centre on the axis: both radii.
   EXPECT_NEAR(capsule_sphere_distance_m(cap, Sphere{{0, 0, 0.3}, 0.1}), -0.6, 1e-15);
   // Centre inside cap B (a point sphere), measured from end point B.
-  EXPECT_NEAR(capsule_sphere_distance_m(cap, Sphere{{0, 0.3, 2.2}, 0.0}), std::sqrt(0.13) - 0.5,
-              1e-15);
+  EXPECT_NEAR(capsule_sphere_distance_m(cap, Sphere{{0, 0.3, 2.2}, 0.0}), std::sqrt(0.13) - 0.5, 1e-15);
   // Centre inside cap A.
   EXPECT_NEAR(capsule_sphere_distance_m(cap, Sphere{{0, 0, -0.1}, 0.05}), 0.1 - 0.55, 1e-15);
 }

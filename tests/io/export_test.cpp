@@ -60,10 +60,7 @@ TEST(TrajectoryCsv, ReaderNamesTheLineAndColumn) {
             "'t,q1,q2,q3,q4,q5,q6,v1,v2,v3,v4,v5,v6,a1,a2,a3,a4,a5,a6'");
   EXPECT_EQ(error_of([&] { (void)read_trajectory_csv(header + "0,1,2\n", "t.csv"); }),
             "t.csv: line 2: expected 19 values, got 3");
-  EXPECT_EQ(error_of([&] {
-              (void)read_trajectory_csv(header + "0,0,0,0,0,0,0,0,x,0,0,0,0,0,0,0,0,0,0\n",
-                                        "t.csv");
-            }),
+  EXPECT_EQ(error_of([&] { (void)read_trajectory_csv(header + "0,0,0,0,0,0,0,0,x,0,0,0,0,0,0,0,0,0,0\n", "t.csv"); }),
             "t.csv: line 2, column v2: 'x' is not a finite number");
   EXPECT_EQ(error_of([&] { (void)read_trajectory_csv(header + row + row, "t.csv"); }),
             "t.csv: line 3, column t: times must increase");
@@ -76,14 +73,12 @@ TEST(JointTrajectoryJson, RoundTripsWithNanosecondTimes) {
     const TimedCase t = timed_case(rng, i % 2 ? 250 : 1000);
     const nlohmann::json j = joint_trajectory_json(t.samples, t.c.model->robot());
     // The shape of trajectory_msgs/msg/JointTrajectory.
-    ASSERT_TRUE(j.contains("header") && j["header"].contains("stamp") &&
-                j["header"].contains("frame_id"));
+    ASSERT_TRUE(j.contains("header") && j["header"].contains("stamp") && j["header"].contains("frame_id"));
     ASSERT_EQ(j["joint_names"].size(), 6u);
     EXPECT_EQ(j["joint_names"][0], "joint_1");
     ASSERT_EQ(j["points"].size(), t.samples.size());
     for (const auto& p : j["points"]) {
-      for (const char* key : {"positions", "velocities", "accelerations"})
-        EXPECT_EQ(p[key].size(), 6u);
+      for (const char* key : {"positions", "velocities", "accelerations"}) EXPECT_EQ(p[key].size(), 6u);
       EXPECT_TRUE(p["effort"].empty());
       EXPECT_TRUE(p["time_from_start"]["sec"].is_number_integer());
       EXPECT_LT(p["time_from_start"]["nanosec"].get<std::int64_t>(), 1'000'000'000);
@@ -102,30 +97,24 @@ TEST(JointTrajectoryJson, RoundTripsWithNanosecondTimes) {
 }
 
 TEST(JointTrajectoryJson, ReaderNamesTheKey) {
-  EXPECT_EQ(error_of([] {
-              (void)read_joint_trajectory_json("[", "t.json");
-            }).rfind("t.json: not JSON", 0),
-            0u);
-  EXPECT_EQ(
-      error_of([] { (void)read_joint_trajectory_json(R"({"joint_names": ["a"]})", "t.json"); }),
-      "t.json: joint_names: expected 6 names");
+  EXPECT_EQ(error_of([] { (void)read_joint_trajectory_json("[", "t.json"); }).rfind("t.json: not JSON", 0), 0u);
+  EXPECT_EQ(error_of([] { (void)read_joint_trajectory_json(R"({"joint_names": ["a"]})", "t.json"); }),
+            "t.json: joint_names: expected 6 names");
   const std::string names = R"("joint_names": ["a","b","c","d","e","f"])";
-  EXPECT_EQ(
-      error_of([&] {
-        (void)read_joint_trajectory_json(
-            "{" + names + R"(, "points": [{"positions": [0,0,0,0,0,0], "velocities": [0,0,0,0,0,0],
+  EXPECT_EQ(error_of([&] {
+              (void)read_joint_trajectory_json(
+                  "{" + names + R"(, "points": [{"positions": [0,0,0,0,0,0], "velocities": [0,0,0,0,0,0],
                   "accelerations": [0,0,0,0,0], "time_from_start": {"sec": 0, "nanosec": 0}}]})",
-            "t.json");
-      }),
-      "t.json: points[0].accelerations: expected 6 numbers");
-  EXPECT_EQ(
-      error_of([&] {
-        (void)read_joint_trajectory_json(
-            "{" + names + R"(, "points": [{"positions": [0,0,0,0,0,0], "velocities": [0,0,0,0,0,0],
+                  "t.json");
+            }),
+            "t.json: points[0].accelerations: expected 6 numbers");
+  EXPECT_EQ(error_of([&] {
+              (void)read_joint_trajectory_json(
+                  "{" + names + R"(, "points": [{"positions": [0,0,0,0,0,0], "velocities": [0,0,0,0,0,0],
                   "accelerations": [0,0,0,0,0,0], "time_from_start": {"sec": 0, "nanosec": 1000000000}}]})",
-            "t.json");
-      }),
-      "t.json: points[0].time_from_start.nanosec: expected an integer in [0, 999999999]");
+                  "t.json");
+            }),
+            "t.json: points[0].time_from_start.nanosec: expected an integer in [0, 999999999]");
 }
 
 TEST(Rapid, TargetsReReadFromTheModuleReproduceTheCertifiedDecimation) {
@@ -135,8 +124,8 @@ TEST(Rapid, TargetsReReadFromTheModuleReproduceTheCertifiedDecimation) {
     const test::ZigZagCase c = test::random_zigzag(rng);
     // The path `plan` reports: shortened and smoothed (many waypoints on arcs) with the clearance
     // it kept, or the zig-zag (clearance 0).
-    const ShortenedPath sp = shorten_path(
-        *c.model, c.path, measure_path(*c.model, c.path, Vec3::Zero()), PlannerSettings{});
+    const ShortenedPath sp =
+        shorten_path(*c.model, c.path, measure_path(*c.model, c.path, Vec3::Zero()), PlannerSettings{});
     const std::vector<Joints>& path = i % 2 ? c.path : sp.path;
     RapidSettings rs;
     rs.clearance_m = i % 2 ? 0.0 : sp.clearance_kept_m;
@@ -146,8 +135,7 @@ TEST(Rapid, TargetsReReadFromTheModuleReproduceTheCertifiedDecimation) {
     EXPECT_EQ(back.module_name, "apfstar_path");
     ASSERT_EQ(back.targets_rad.size(), program.targets.size()) << text;
     for (std::size_t k = 0; k < program.targets.size(); ++k) {
-      EXPECT_EQ(back.targets_rad[k], program.targets[k].joints_rad)
-          << i << " target " << k;  // bit for bit
+      EXPECT_EQ(back.targets_rad[k], program.targets[k].joints_rad) << i << " target " << k;  // bit for bit
       EXPECT_EQ(back.zones[k], program.targets[k].zone);
       EXPECT_EQ(back.speeds[k], "v_apfstar");
       // Each target is a waypoint of the path, rounded to 0.0001 deg.
@@ -169,8 +157,7 @@ TEST(Rapid, TargetsReReadFromTheModuleReproduceTheCertifiedDecimation) {
     for (std::size_t k = 1; k + 1 < program.targets.size(); ++k) {
       MotionCheckSettings m = keep;
       m.margin_m += 2e-5;
-      EXPECT_FALSE(check_segment(*c.model, back.targets_rad[k - 1], back.targets_rad[k + 1], m)
-                       .collision_free);
+      EXPECT_FALSE(check_segment(*c.model, back.targets_rad[k - 1], back.targets_rad[k + 1], m).collision_free);
     }
     if (HasFailure()) return;
   }
@@ -180,8 +167,7 @@ TEST(Rapid, TargetsReReadFromTheModuleReproduceTheCertifiedDecimation) {
 TEST(Rapid, APathThatHugsItsKeptClearanceExports) {
   // Regression: Table 5's scene 6 keeps the raw path's 9.4 mm, and its shortcut touches that
   // margin; asking the rounded targets' motions for the same margin failed.
-  const Problem p =
-      resolve_problem(load_scenario(test::source_path("scenarios/paper-table5-06.yaml")));
+  const Problem p = resolve_problem(load_scenario(test::source_path("scenarios/paper-table5-06.yaml")));
   const PlanResult r = plan(p);
   ASSERT_TRUE(r.success());
   const ShortenedPath sp =
@@ -206,26 +192,20 @@ TEST(Rapid, ModuleIsReadableRapid) {
   rs.v_tcp_mm_s = 1234.2;
   const std::string text = rapid_module(rapid_program(model, path, rs));
   EXPECT_EQ(text.rfind("MODULE apfstar_path\n    ! hello\n", 0), 0u) << text;
-  EXPECT_NE(text.find("CONST speeddata v_apfstar := [1235,500,5000,1000];"), std::string::npos)
-      << text;
+  EXPECT_NE(text.find("CONST speeddata v_apfstar := [1235,500,5000,1000];"), std::string::npos) << text;
   EXPECT_NE(text.find("CONST jointtarget jt_0 := "
                       "[[0.0000,0.0000,0.0000,0.0000,0.0000,0.0000],[9E9,9E9,9E9,9E9,9E9,9E9]];"),
             std::string::npos)
       << text;
-  EXPECT_NE(
-      text.find(
-          "[[-28.6479,17.1887,-11.4592,57.2958,-57.2958,114.5916],[9E9,9E9,9E9,9E9,9E9,9E9]];"),
-      std::string::npos)
+  EXPECT_NE(text.find("[[-28.6479,17.1887,-11.4592,57.2958,-57.2958,114.5916],[9E9,9E9,9E9,9E9,9E9,9E9]];"),
+            std::string::npos)
       << text;
-  EXPECT_NE(text.find("    PROC main()\n        MoveAbsJ jt_0\\NoEOffs, v_apfstar, fine, tool0;\n"),
-            std::string::npos);
+  EXPECT_NE(text.find("    PROC main()\n        MoveAbsJ jt_0\\NoEOffs, v_apfstar, fine, tool0;\n"), std::string::npos);
   EXPECT_NE(text.find("MoveAbsJ jt_1\\NoEOffs, v_apfstar, fine, tool0;\n    ENDPROC\nENDMODULE\n"),
             std::string::npos)
       << text;  // no obstacles: one straight motion from start to goal
   rs.zone = "z7";
-  EXPECT_EQ(
-      error_of([&] { (void)rapid_program(model, path, rs); }).rfind("rapid: unknown zone 'z7'", 0),
-      0u);
+  EXPECT_EQ(error_of([&] { (void)rapid_program(model, path, rs); }).rfind("rapid: unknown zone 'z7'", 0), 0u);
 }
 
 TEST(Rapid, ReaderChecksTheStructure) {
@@ -233,28 +213,23 @@ TEST(Rapid, ReaderChecksTheStructure) {
   const std::string s = "CONST speeddata v_apfstar := [1,500,5000,1000];\n";
   EXPECT_EQ(error_of([] { (void)read_rapid_module("PROC main()\n", "p.mod"); }),
             "p.mod: line 1: expected 'MODULE name'");
-  EXPECT_EQ(error_of([&] {
-              (void)read_rapid_module("MODULE m\n" + t + "PROC main()\nENDPROC\n", "p.mod");
-            }),
+  EXPECT_EQ(error_of([&] { (void)read_rapid_module("MODULE m\n" + t + "PROC main()\nENDPROC\n", "p.mod"); }),
             "p.mod: no ENDMODULE");
   EXPECT_EQ(error_of([&] {
-              (void)read_rapid_module(
-                  "MODULE m\n" + s + "PROC main()\nMoveAbsJ b\\NoEOffs, v_apfstar, fine, tool0;\n",
-                  "p.mod");
+              (void)read_rapid_module("MODULE m\n" + s + "PROC main()\nMoveAbsJ b\\NoEOffs, v_apfstar, fine, tool0;\n",
+                                      "p.mod");
             }),
             "p.mod: line 4: MoveAbsJ to 'b', which is not declared");
   EXPECT_EQ(
       error_of([&] {
         (void)read_rapid_module(
-            "MODULE m\n" + s + t +
-                "PROC main()\nMoveAbsJ a\\NoEOffs, v_apfstar, z10, tool0;\nENDPROC\nENDMODULE\n",
+            "MODULE m\n" + s + t + "PROC main()\nMoveAbsJ a\\NoEOffs, v_apfstar, z10, tool0;\nENDPROC\nENDMODULE\n",
             "p.mod");
       }),
       "p.mod: the last MoveAbsJ must end at a 'fine' point");
   EXPECT_EQ(error_of([&] {
-              (void)read_rapid_module(
-                  "MODULE m\nCONST jointtarget a := [[0,0,0,0,0,0],[0,9E9,9E9,9E9,9E9,9E9]];\n",
-                  "p.mod");
+              (void)read_rapid_module("MODULE m\nCONST jointtarget a := [[0,0,0,0,0,0],[0,9E9,9E9,9E9,9E9,9E9]];\n",
+                                      "p.mod");
             }),
             "p.mod: line 2: jointtarget a: external axes must be 9E9 (none)");
 }
@@ -264,12 +239,8 @@ TEST(ExportFormats, ListsAreParsedStrictly) {
             (std::vector<ExportFormat>{ExportFormat::kRapid, ExportFormat::kTrajectoryJson}));
   EXPECT_EQ(error_of([] { (void)parse_export_formats("rapid,csv", "--export"); }),
             "--export: unknown format 'csv' (formats: rapid, trajectory-csv, trajectory-json)");
-  EXPECT_EQ(error_of([] {
-              (void)parse_export_formats("rapid,,", "--export");
-            }).rfind("--export: empty format", 0),
-            0u);
-  EXPECT_EQ(error_of([] { (void)parse_export_formats("rapid,rapid", "--export"); }),
-            "--export: 'rapid' given twice");
+  EXPECT_EQ(error_of([] { (void)parse_export_formats("rapid,,", "--export"); }).rfind("--export: empty format", 0), 0u);
+  EXPECT_EQ(error_of([] { (void)parse_export_formats("rapid,rapid", "--export"); }), "--export: 'rapid' given twice");
   EXPECT_STREQ(export_file_name(ExportFormat::kRapid), "program.mod");
   EXPECT_STREQ(export_file_name(ExportFormat::kTrajectoryCsv), "trajectory.csv");
   EXPECT_STREQ(export_file_name(ExportFormat::kTrajectoryJson), "trajectory.json");
@@ -299,10 +270,11 @@ TEST(PlanReport, DuplicateKeyIsAnErrorNamingTheKeyAndItsLine) {
   EXPECT_NE(report_error("{\"path\": [[0,0,0,0,0,0]],\n \"success\": false,\n \"success\": true}")
                 .find("r.json: success (line 3): the key 'success' is given twice (first on line 2)"),
             std::string::npos);
-  EXPECT_NE(report_error("{\"path\": [[0,0,0,0,0,0]], \"success\": true,\n \"trajectory\": {\"speed_scale\": 1,\n"
-                         "  \"speed_scale\": 0.5}}")
-                .find("r.json: trajectory.speed_scale (line 3): the key 'speed_scale' is given twice (first on line 2)"),
-            std::string::npos);
+  EXPECT_NE(
+      report_error("{\"path\": [[0,0,0,0,0,0]], \"success\": true,\n \"trajectory\": {\"speed_scale\": 1,\n"
+                   "  \"speed_scale\": 0.5}}")
+          .find("r.json: trajectory.speed_scale (line 3): the key 'speed_scale' is given twice (first on line 2)"),
+      std::string::npos);
   EXPECT_EQ(error_of([] {
               (void)read_joint_trajectory_json(R"({"joint_names": [], "points": [{"positions": 1, "positions": 2}]})",
                                                "t.json");

@@ -62,24 +62,20 @@ TEST(RobotFile, BadFilesNameTheFileTheKeyAndTheLine) {
   EXPECT_EQ(error_of("name: x\n"), "bad.yaml: (top level) (line 1): missing required key 'joints'");
   EXPECT_NE(error_of("joints: [{d: 0}]\n").find("expected 6 joints, got 1"), std::string::npos);
   const std::string nan_d = error_of(six_joints("{d: .nan, a: 0, alpha_deg: 0, limits_deg: [-1, 1]}"));
-  EXPECT_NE(nan_d.find("joints[0].d (line 2): '.nan' is not a finite number"), std::string::npos)
-      << nan_d;
+  EXPECT_NE(nan_d.find("joints[0].d (line 2): '.nan' is not a finite number"), std::string::npos) << nan_d;
   const std::string typo = error_of(six_joints("{d: 0, a: 0, alpah_deg: 0, limits_deg: [-1, 1]}"));
   EXPECT_NE(typo.find("unknown key 'alpah_deg'"), std::string::npos) << typo;
   const std::string inverted = error_of(six_joints("{d: 0, a: 0, alpha_deg: 0, limits_deg: [1, -1]}"));
-  EXPECT_NE(inverted.find("joints[0].limits_deg (line 2): the lower limit must be below"),
-            std::string::npos)
+  EXPECT_NE(inverted.find("joints[0].limits_deg (line 2): the lower limit must be below"), std::string::npos)
       << inverted;
   const std::string radius =
       error_of(six_joints(kJoint) + "capsules:\n  - {frame: 2, from: [0,0,0], to: [1,0,0], radius: 0}\n");
-  EXPECT_NE(radius.find("capsules[0].radius (line 9): must be greater than 0"), std::string::npos)
-      << radius;
+  EXPECT_NE(radius.find("capsules[0].radius (line 9): must be greater than 0"), std::string::npos) << radius;
   const std::string pair = error_of(six_joints(kJoint) +
                                     "capsules:\n  - {name: a, frame: 2, from: [0,0,0], to: [1,0,0], "
                                     "radius: 0.1}\nself_collision: [[a, b]]\n");
   EXPECT_NE(pair.find("no capsule is named 'b'"), std::string::npos) << pair;
-  EXPECT_NE(error_of(six_joints("{d: 0, a: 0, alpha_deg: 0, alpha: 0, limits_deg: [-1, 1]}"))
-                .find("not both"),
+  EXPECT_NE(error_of(six_joints("{d: 0, a: 0, alpha_deg: 0, alpha: 0, limits_deg: [-1, 1]}")).find("not both"),
             std::string::npos);
 }
 
@@ -139,8 +135,8 @@ TEST(RobotFile, LengthsBeyondARobotCellAreRefused) {
   EXPECT_EQ(error_of(six_joints("{d: 1e160, a: 0.1, alpha_deg: 0, limits_deg: [-90, 90]}")),
             "bad.yaml: joints[0].d (line 2): 1e+160 m is beyond the bound of 1000 m on coordinates and lengths (a "
             "robot cell; docs/file-formats.md)");
-  const std::string cap = error_of(six_joints(kJoint) +
-                                   "capsules:\n  - {frame: 2, from: [0, 0, 0], to: [-2e3, 0, 0], radius: 0.1}\n");
+  const std::string cap =
+      error_of(six_joints(kJoint) + "capsules:\n  - {frame: 2, from: [0, 0, 0], to: [-2e3, 0, 0], radius: 0.1}\n");
   EXPECT_NE(cap.find("capsules[0].to[0] (line 9): -2000 m is beyond the bound of 1000 m"), std::string::npos) << cap;
 }
 

@@ -73,16 +73,17 @@ TEST(ScenarioFile, EveryBadInputHasOneMessageNamingTheKeyAndLine) {
             "obstacles, planner, tool, kind, name, description)");
   EXPECT_EQ(error_of("start: {joints_deg: [0, 0, 0, 0, 0]}\ngoal: {joints: [0, 0, 0, 0, 0, 0]}\n"),
             "s.yaml: start.joints_deg (line 1): expected 6 numbers, got 5");
-  EXPECT_EQ(error_of("start: {joints_deg: [0, 0, 0, 0, 0, 0], position: [0, 0, 0]}\ngoal: {joints: [0, 0, 0, 0, 0, 0]}\n"),
-            "s.yaml: start (line 1): give exactly one of 'joints' (radians), 'joints_deg' or 'position'");
+  EXPECT_EQ(
+      error_of("start: {joints_deg: [0, 0, 0, 0, 0, 0], position: [0, 0, 0]}\ngoal: {joints: [0, 0, 0, 0, 0, 0]}\n"),
+      "s.yaml: start (line 1): give exactly one of 'joints' (radians), 'joints_deg' or 'position'");
   EXPECT_EQ(error_of("start: {joints_deg: [0, 0, 0, 0, 0, 0]}\n"),
             "s.yaml: (top level) (line 1): missing required key 'goal'");
   EXPECT_EQ(error_of(kStartGoal + "planner: {name: rrt}\n"),
-            "s.yaml: planner.name (line 3): unknown planner 'rrt' (known: apf-astar, apf, apf-joint, astar, rrt-connect, prm, rrt-star, bit-star)");
+            "s.yaml: planner.name (line 3): unknown planner 'rrt' (known: apf-astar, apf, apf-joint, astar, "
+            "rrt-connect, prm, rrt-star, bit-star)");
   EXPECT_EQ(error_of(kStartGoal + "planner: {max_iterations: 0}\n"),
             "s.yaml: planner.max_iterations (line 3): must be between 1 and 1e+07, got 0");
-  EXPECT_NE(error_of(kStartGoal + "planner: {k_repulsve: 3}\n").find("unknown key 'k_repulsve'"),
-            std::string::npos);
+  EXPECT_NE(error_of(kStartGoal + "planner: {k_repulsve: 3}\n").find("unknown key 'k_repulsve'"), std::string::npos);
   EXPECT_NE(error_of("start: [0, 0]\ngoal: {joints: [0, 0, 0, 0, 0, 0]}\n").find("start (line 1): expected a mapping"),
             std::string::npos);
   EXPECT_NE(error_of("{").find("s.yaml: not valid YAML or JSON"), std::string::npos);
@@ -92,9 +93,13 @@ TEST(ScenarioFile, ResolvingRejectsObstaclesThroughTheBaseAndConfigurationsInCol
   EXPECT_EQ(error_of(kStartGoal + "obstacles:\n  - {center: [0.05, 0, 0.1], radius: 0.05}\n", true),
             "s.yaml: obstacles[0] (line 4): the obstacle intersects the robot's base column (by 0.09 m)");
   // A sphere on the flange at home: the start collides.
-  const std::string start_hit = error_of(kStartGoal + "obstacles:\n  - {center: [0.374, 0, 0.63], radius: 0.02}\n", true);
-  EXPECT_EQ(start_hit.rfind("s.yaml: start (line 1): the start configuration is in collision: link 'wrist' and obstacle 1 overlap by", 0),
-            0u) << start_hit;
+  const std::string start_hit =
+      error_of(kStartGoal + "obstacles:\n  - {center: [0.374, 0, 0.63], radius: 0.02}\n", true);
+  EXPECT_EQ(
+      start_hit.rfind(
+          "s.yaml: start (line 1): the start configuration is in collision: link 'wrist' and obstacle 1 overlap by", 0),
+      0u)
+      << start_hit;
   EXPECT_EQ(error_of("start: {joints_deg: [0, 0, 80, 0, 0, 0]}\ngoal: {joints: [0, 0, 0, 0, 0, 0]}\n", true),
             "s.yaml: start (line 1): the start joint 3 = 80 deg is outside its limits [-110, 70] deg");
 }
@@ -137,8 +142,9 @@ TEST(ScenarioFile, DuplicateKeyIsAnErrorNotTheFirstValueWinning) {
   // At the top level, in block style, and through an alias to a mapping that repeats a key.
   EXPECT_EQ(error_of(kStartGoal + "start: {joints_deg: [1, 0, 0, 0, 0, 0]}\n"),
             "s.yaml: start (line 3): the key 'start' is given twice (first on line 1); give each key once");
-  EXPECT_NE(error_of(kStartGoal + "tool: &t {length: 0.1, radius: 0.02, length: 0.2}\n").find("'length' is given twice"),
-            std::string::npos);
+  EXPECT_NE(
+      error_of(kStartGoal + "tool: &t {length: 0.1, radius: 0.02, length: 0.2}\n").find("'length' is given twice"),
+      std::string::npos);
   // A key repeated in different mappings is fine.
   EXPECT_EQ(error_of(kStartGoal + "obstacles:\n  - {center: [0.5, 0.3, 0.5], radius: 0.08}\n"
                                   "  - {center: [0.5, -0.3, 0.5], radius: 0.08}\n"),
@@ -228,7 +234,9 @@ TEST(ScenarioFile, TheSourcesAloneGiveTheSameScenarioAfterTheFilesAreGone) {
   EXPECT_EQ(again.goal.joints, read.goal.joints);
   // A robot file missing from the sources is named.
   std::vector<SourceFile> scenario_only{read.sources.front()};
-  EXPECT_NE(test::error_of([&] { (void)parse_scenario_sources(scenario_only); }).find("not among the report's embedded files"),
+  EXPECT_NE(test::error_of([&] {
+              (void)parse_scenario_sources(scenario_only);
+            }).find("not among the report's embedded files"),
             std::string::npos);
 }
 

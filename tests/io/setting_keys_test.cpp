@@ -69,8 +69,8 @@ TEST(SettingKeys, SwitchesTakeZeroOneFalseTrueAndNothingElse) {
     }
     ASSERT_NE(k, nullptr) << key;
     ASSERT_NE(k->boolean, nullptr) << key;
-    for (const auto& [text, value] : std::map<std::string, bool>{{"0", false}, {"1", true}, {"false", false},
-                                                                 {"true", true}}) {
+    for (const auto& [text, value] :
+         std::map<std::string, bool>{{"0", false}, {"1", true}, {"false", false}, {"true", true}}) {
       apply_planner_setting(s, key, text, "--set");
       EXPECT_EQ(k->boolean(s), value) << key << "=" << text;
     }

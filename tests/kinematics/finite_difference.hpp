@@ -41,8 +41,7 @@ inline Jacobian6 finite_difference_flange_jacobian(const ForwardKinematics& fk, 
 }
 
 /// The Jacobian of the point at `local` in link `link`'s frame.
-inline PositionJacobian finite_difference_point_jacobian(const ForwardKinematics& fk,
-                                                         const Joints& q, int link,
+inline PositionJacobian finite_difference_point_jacobian(const ForwardKinematics& fk, const Joints& q, int link,
                                                          const Vec3& local) {
   const double h = kFiniteDifferenceStep;
   PositionJacobian j;

@@ -41,8 +41,7 @@ TEST(NumericIk, ConvergesFromNearbySeedsOnRandomPoses) {
     // no solution at all. Elsewhere DLS must converge onto the original.
     const double beta = q[2] + std::atan2(0.302, 0.07);
     const double rho = std::hypot(frames[4].origin_m.x(), frames[4].origin_m.y());
-    const bool near = std::fabs(std::sin(q[4])) < 0.1 || std::fabs(std::sin(beta)) < 0.1 ||
-                      rho < 0.05;
+    const bool near = std::fabs(std::sin(q[4])) < 0.1 || std::fabs(std::sin(beta)) < 0.1 || rho < 0.05;
     near_singular += near;
     const auto s = solve_numeric(r, pose, seed);
     if (!s) {
@@ -70,9 +69,10 @@ TEST(NumericIk, ConvergesFromNearbySeedsOnRandomPoses) {
       }
     }
   }
-  std::printf("[ numeric ] %d cases, %d near a singularity (of them %d on another branch, %d "
-              "not converged); worst joint error elsewhere %.3g rad\n",
-              cases, near_singular, other_branch, not_converged, worst_joint);
+  std::printf(
+      "[ numeric ] %d cases, %d near a singularity (of them %d on another branch, %d "
+      "not converged); worst joint error elsewhere %.3g rad\n",
+      cases, near_singular, other_branch, not_converged, worst_joint);
   EXPECT_LT(not_converged, cases / 500 + 1);
 }
 

@@ -47,14 +47,11 @@ namespace {
 double rotation_error(const Mat3& a, const Mat3& b) { return (a - b).norm(); }
 
 /// Largest |difference| over the joints: the test's notion of "the same configuration".
-double joint_distance_inf(const Joints& a, const Joints& b) {
-  return (a - b).cwiseAbs().maxCoeff();
-}
+double joint_distance_inf(const Joints& a, const Joints& b) { return (a - b).cwiseAbs().maxCoeff(); }
 
 /// The IRB120's elbow angle offset phi = atan2(-sin(alpha3) d4, a3): beta = q3 + phi.
 double elbow_beta(const Robot& r, const Joints& q) {
-  const double phi = std::atan2(-std::sin(r.joints[2].alpha_rad) * r.joints[3].d_m,
-                                r.joints[2].a_m);
+  const double phi = std::atan2(-std::sin(r.joints[2].alpha_rad) * r.joints[3].d_m, r.joints[2].a_m);
   return q[2] + r.joints[2].offset_rad + phi;
 }
 
@@ -118,8 +115,7 @@ void round_trip(const Robot& robot, int cases, std::uint64_t seed, RoundTripStat
       best = std::min(best, joint_distance_inf(set.solutions[k], q));
     }
     st.worst_recovery = std::max(st.worst_recovery, best);
-    ASSERT_LT(best, 1e-9) << "case " << t << ": the original is not among " << set.count
-                          << " solutions";
+    ASSERT_LT(best, 1e-9) << "case " << t << ": the original is not among " << set.count << " solutions";
   }
 }
 
@@ -127,8 +123,8 @@ void report(const char* name, const RoundTripStats& st) {
   std::printf(
       "[ %s ] %d cases; near-singular (skipped for recovery): wrist %d, shoulder %d, elbow %d; "
       "worst recovery %.3g rad, worst FK error %.3g m, %.3g (rotation)\n",
-      name, st.cases, st.wrist_singular, st.shoulder_singular, st.elbow_singular,
-      st.worst_recovery, st.worst_position, st.worst_rotation);
+      name, st.cases, st.wrist_singular, st.shoulder_singular, st.elbow_singular, st.worst_recovery, st.worst_position,
+      st.worst_rotation);
   ::testing::Test::RecordProperty("cases", st.cases);
   ::testing::Test::RecordProperty("wrist_singular", st.wrist_singular);
   ::testing::Test::RecordProperty("shoulder_singular", st.shoulder_singular);
@@ -148,11 +144,10 @@ TEST(ClosedFormIk, FastAtan2MatchesTheStandardLibrary) {
     ASSERT_LE(std::fabs(a - b), 4 * ulp) << "atan2(" << y << ", " << x << ")";
   }
   std::printf("[ atan2 ] worst %.1f ulp\n", worst_ulp);
-  const double specials[][2] = {{0, 1}, {0, -1}, {-0.0, -1}, {1, 0},  {-1, 0},   {0, 0},
-                                {1, 1}, {-1, -1}, {1, -1},   {-1, 1}, {1e-300, -1}, {3, 1e-300}};
+  const double specials[][2] = {{0, 1}, {0, -1},  {-0.0, -1}, {1, 0},  {-1, 0},      {0, 0},
+                                {1, 1}, {-1, -1}, {1, -1},    {-1, 1}, {1e-300, -1}, {3, 1e-300}};
   for (const auto& s : specials) {
-    EXPECT_NEAR(ik_detail::atan2_fast(s[0], s[1]), std::atan2(s[0], s[1]), 1e-15)
-        << s[0] << ", " << s[1];
+    EXPECT_NEAR(ik_detail::atan2_fast(s[0], s[1]), std::atan2(s[0], s[1]), 1e-15) << s[0] << ", " << s[1];
   }
   EXPECT_TRUE(std::isnan(ik_detail::atan2_fast(std::nan(""), 1.0)));
   EXPECT_NEAR(ik_detail::atan2_fast(INFINITY, 1.0), kPi / 2, 1e-15);
@@ -285,8 +280,7 @@ TEST(ClosedFormIk, GenericPoseHasEightBranchesTimesTheirCopies) {
   const ForwardKinematics fk(r);
   const auto ik = ClosedFormIk::create(r);
   Joints q;
-  q << deg_to_rad(-130), deg_to_rad(20), deg_to_rad(-70), deg_to_rad(40), deg_to_rad(50),
-      deg_to_rad(10);
+  q << deg_to_rad(-130), deg_to_rad(20), deg_to_rad(-70), deg_to_rad(40), deg_to_rad(50), deg_to_rad(10);
   const Frame pose = fk.flange(q);
   IkSolutionSet set;
   ik->solve(pose, set);
@@ -474,8 +468,7 @@ TEST(SolvePosition, PreferredSolutionIsTheClosest) {
       ++fallback;
     }
   }
-  std::printf("[ solve_position ] reference orientation kept in %d cases, fallback in %d\n",
-              case1, fallback);
+  std::printf("[ solve_position ] reference orientation kept in %d cases, fallback in %d\n", case1, fallback);
   EXPECT_GT(case1, 0);
   EXPECT_GT(fallback, 0);
 }

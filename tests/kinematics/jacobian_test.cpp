@@ -50,8 +50,7 @@ TEST(Jacobian, PointJacobianOfAPointFixedOnEachLink) {
 TEST(Jacobian, PointJacobianOfTheFlangeIsTheLinearPartOfTheGeometricOne) {
   const ForwardKinematics fk(irb120());
   const FrameSet f = fk.frames((Joints() << 0.1, -0.4, 0.3, 1.0, -0.7, 2.0).finished());
-  EXPECT_LT((point_jacobian(fk, f, kDof, f[kDof].origin_m) - flange_jacobian(fk, f).topRows<3>()).norm(),
-            1e-15);
+  EXPECT_LT((point_jacobian(fk, f, kDof, f[kDof].origin_m) - flange_jacobian(fk, f).topRows<3>()).norm(), 1e-15);
 }
 
 }  // namespace

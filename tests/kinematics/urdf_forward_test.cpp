@@ -41,8 +41,8 @@ TEST(UrdfForward, Irb120UrdfGivesTheDhModelsFramesOnTenThousandConfigurations) {
       worst_rot = std::max(worst_rot, rotation_error(a[i].rotation, b[i].rotation));
     }
   }
-  std::printf("IRB120 URDF vs DH, %d configurations: max position error %.3g m, rotation %.3g\n", n,
-              worst_m, worst_rot);
+  std::printf("IRB120 URDF vs DH, %d configurations: max position error %.3g m, rotation %.3g\n", n, worst_m,
+              worst_rot);
   EXPECT_LT(worst_m, 1e-12);
   EXPECT_LT(worst_rot, 1e-12);
 }
@@ -55,8 +55,7 @@ TEST(UrdfForward, Irb120UrdfHasTheDhModelsLimitsAndRates) {
     EXPECT_NEAR(urdf.joints[i].min_rad, dh.joints[i].min_rad, 1e-15);
     EXPECT_NEAR(urdf.joints[i].max_rad, dh.joints[i].max_rad, 1e-15);
     EXPECT_NEAR(urdf.joints[i].max_velocity_rad_s, dh.joints[i].max_velocity_rad_s, 1e-14);
-    EXPECT_NEAR(urdf.joints[i].max_acceleration_rad_s2, dh.joints[i].max_acceleration_rad_s2,
-                1e-12);
+    EXPECT_NEAR(urdf.joints[i].max_acceleration_rad_s2, dh.joints[i].max_acceleration_rad_s2, 1e-12);
   }
 }
 

@@ -16,8 +16,8 @@ TEST(Workspace, EverySampleIsTheFlangeOfTheSeededConfigurationAndTheBoundsTheirE
   const Robot robot = irb120();
   const ForwardKinematics fk(robot);
   // Counts around the batch sizes (the FK's 4 and the sampler's 256), and one long run.
-  for (const std::int64_t samples : {std::int64_t{1}, std::int64_t{3}, std::int64_t{255}, std::int64_t{257},
-                                     std::int64_t{test::scaled(20000)}}) {
+  for (const std::int64_t samples :
+       {std::int64_t{1}, std::int64_t{3}, std::int64_t{255}, std::int64_t{257}, std::int64_t{test::scaled(20000)}}) {
     std::vector<Vec3> points;
     std::vector<std::int64_t> progress;
     WorkspaceCallbacks cb;

@@ -1,16 +1,15 @@
 // `apf-astar`: the virtual-target rule, the paper's Experiment II, targets next to obstacles,
 // and the success rate on seeded random scenes shown solvable by an independent RRT-Connect.
-#include "apfstar/io/scenario_problem.hpp"
 #include "apfstar/planning/apf_astar.hpp"
 
 #include <gtest/gtest.h>
 
-#include <optional>
-
 #include <cstdio>
 #include <filesystem>
+#include <optional>
 
 #include "apfstar/io/scenario_file.hpp"
+#include "apfstar/io/scenario_problem.hpp"
 #include "apfstar/planning/apf.hpp"
 #include "apfstar/planning/path_metrics.hpp"
 #include "apfstar/planning/planner.hpp"
@@ -20,9 +19,7 @@
 namespace apfstar {
 namespace {
 
-std::string example(const std::string& name) {
-  return (std::filesystem::path(APFSTAR_EXAMPLES_DIR) / name).string();
-}
+std::string example(const std::string& name) { return (std::filesystem::path(APFSTAR_EXAMPLES_DIR) / name).string(); }
 
 PlannerSettings named(const char* name) {
   PlannerSettings s;
@@ -132,10 +129,11 @@ TEST(ApfAstar, PlansThePapersExperimentTwoToTheGoalExactly) {
     const PlanResult r = plan(p);
     expect_reached_exactly(p, r);
     const PathMetrics m = measure_path(*p.model, r.path, p.goal_position_m);
-    std::printf("[ exp. II  ] max_iterations %lld: %lld iterations, %d local minima, path %.3f m, "
-                "target error %.2g m, min clearance %.3f m\n",
-                static_cast<long long>(budget), static_cast<long long>(r.iterations), r.local_minima,
-                m.path_length_m, m.target_error_m, m.min_clearance_m);
+    std::printf(
+        "[ exp. II  ] max_iterations %lld: %lld iterations, %d local minima, path %.3f m, "
+        "target error %.2g m, min clearance %.3f m\n",
+        static_cast<long long>(budget), static_cast<long long>(r.iterations), r.local_minima, m.path_length_m,
+        m.target_error_m, m.min_clearance_m);
   }
 }
 
@@ -186,8 +184,10 @@ TEST(ApfAstar, ReachesTargetsNextToObstaclesExactly) {
     c.settings.name = "apf";
     if (test::target_error(c, plan(c)) < 1e-6) ++classical_reached;
   }
-  std::printf("[ near goal] apf-astar reached %d of %d targets next to a sphere (error < 1e-6 m); "
-              "classical apf %d\n", reached, scenes, classical_reached);
+  std::printf(
+      "[ near goal] apf-astar reached %d of %d targets next to a sphere (error < 1e-6 m); "
+      "classical apf %d\n",
+      reached, scenes, classical_reached);
   ASSERT_EQ(scenes, wanted);
   EXPECT_GE(reached, scenes - std::max(1, scenes * 5 / 100));  // 95%, or one miss on a small set
   EXPECT_EQ(classical_reached, 0);
@@ -225,10 +225,10 @@ TEST(ApfAstar, SolvesAtLeast95PercentOfSolvableRandomScenesWithItsDefaults) {
     }
   }
   const double rate = 100.0 * solved / solvable;
-  std::printf("[ success  ] apf-astar solved %d of %d solvable scenes (%.1f%%); of the %d whose straight "
-              "motion collides %d (%.1f%%); of the %d where apf-joint stops in a local minimum %d\n",
-              solved, solvable, rate, needed_planning, solved_hard, 100.0 * solved_hard / needed_planning,
-              trapped, escaped);
+  std::printf(
+      "[ success  ] apf-astar solved %d of %d solvable scenes (%.1f%%); of the %d whose straight "
+      "motion collides %d (%.1f%%); of the %d where apf-joint stops in a local minimum %d\n",
+      solved, solvable, rate, needed_planning, solved_hard, 100.0 * solved_hard / needed_planning, trapped, escaped);
   EXPECT_GE(solved, solvable - std::max(1, solvable * 5 / 100));  // 95%, or one miss on a small set
 }
 

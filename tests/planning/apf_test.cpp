@@ -170,8 +170,8 @@ TEST(ClassicalApf, TrappedByAnObstacleBetweenStartAndTarget) {
 // ---- modified APF alone --------------------------------------------------------------------
 
 TEST(ModifiedApf, ReachesTheGoalConfigurationExactlyInFreeSpace) {
-  const Problem p = test::make_problem(deg(30, 10, 10, 0, 30, 0), deg(-40, 30, -10, 20, 40, 10), {},
-                                       named("apf-joint"));
+  const Problem p =
+      test::make_problem(deg(30, 10, 10, 0, 30, 0), deg(-40, 30, -10, 20, 40, 10), {}, named("apf-joint"));
   const PlanResult r = plan(p);
   EXPECT_EQ(r.status, PlanStatus::kReached);
   EXPECT_EQ(r.path.back(), p.goal);
@@ -183,10 +183,10 @@ TEST(ModifiedApf, StopsInALocalMinimumWhereTheFieldTrapsIt) {
   // A seeded random scene (one sphere across the straight joint motion) where the descent
   // settles 0.84 m from the target.
   Joints start, goal;
-  start << -2.8739268423850333, 0.65711699895755737, -1.7773945055742268, 2.1194936977193097,
-      -0.23658527878388846, 4.9413460015997588;
-  goal << 0.67867940362495416, 0.93619143828513529, -0.52964510010407384, 1.7204602982173154,
-      -0.76799986205459336, -0.31484471493056532;
+  start << -2.8739268423850333, 0.65711699895755737, -1.7773945055742268, 2.1194936977193097, -0.23658527878388846,
+      4.9413460015997588;
+  goal << 0.67867940362495416, 0.93619143828513529, -0.52964510010407384, 1.7204602982173154, -0.76799986205459336,
+      -0.31484471493056532;
   const Sphere s{Vec3(0.17037629674652929, -0.19756174189748948, 0.42240155881967534), 0.14205627132624915};
   const Problem p = test::make_problem(start, goal, {s}, named("apf-joint"));
   ASSERT_FALSE(check_segment(*p.model, start, goal).collision_free);

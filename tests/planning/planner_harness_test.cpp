@@ -97,9 +97,8 @@ TEST(PlannerHarness, EveryPlannerReturnsCertifiedPathsOnSeededRandomScenes) {
     }
   }
   for (const std::string& name : kPlanners) {
-    std::printf("[ harness  ] %-10s reached %d of %d scenes (max_iterations %lld), %.2f s planning\n",
-                name.c_str(), successes[name], scenes, static_cast<long long>(harness_iterations(name)),
-                seconds[name]);
+    std::printf("[ harness  ] %-10s reached %d of %d scenes (max_iterations %lld), %.2f s planning\n", name.c_str(),
+                successes[name], scenes, static_cast<long long>(harness_iterations(name)), seconds[name]);
   }
   EXPECT_GT(successes["apf-astar"], successes["apf-joint"]);
 }

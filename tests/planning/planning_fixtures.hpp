@@ -49,15 +49,15 @@ struct SceneOptions {
 /// the straight motion are centred at a random point of a random link at a random point of the
 /// straight joint motion, moved off it by up to 1.5 radii; the rest uniform in the reach ball.
 /// Rejection-sampled until start and goal keep their clearance and no sphere cuts the base.
-inline Problem random_scene(std::mt19937_64& rng, const SceneOptions& o = {},
-                            const PlannerSettings& settings = {}) {
+inline Problem random_scene(std::mt19937_64& rng, const SceneOptions& o = {}, const PlannerSettings& settings = {}) {
   const Robot robot = irb120();
   const CollisionModel bare(robot, {});
   const Capsule column{robot.base_column.start_m, robot.base_column.end_m, robot.base_column.radius_m};
   for (;;) {
     const Joints start = random_joints(robot, rng);
     const Joints goal = random_joints(robot, rng);
-    if (!(bare.clearance_m(start) > o.endpoint_clearance_m) || !(bare.clearance_m(goal) > o.endpoint_clearance_m)) continue;
+    if (!(bare.clearance_m(start) > o.endpoint_clearance_m) || !(bare.clearance_m(goal) > o.endpoint_clearance_m))
+      continue;
     const int n = std::uniform_int_distribution<int>(o.min_spheres, o.max_spheres)(rng);
     std::vector<Sphere> spheres;
     LinkGeometry g;
@@ -85,15 +85,17 @@ inline Problem random_scene(std::mt19937_64& rng, const SceneOptions& o = {},
     for (const Sphere& s : spheres) ok = ok && capsule_sphere_distance_m(column, s) > 0.02;
     if (!ok) continue;
     Problem p = make_problem(start, goal, spheres, settings);
-    if (!(p.model->clearance_m(start) > o.endpoint_clearance_m) || !(p.model->clearance_m(goal) > o.endpoint_clearance_m)) continue;
+    if (!(p.model->clearance_m(start) > o.endpoint_clearance_m) ||
+        !(p.model->clearance_m(goal) > o.endpoint_clearance_m))
+      continue;
     return p;
   }
 }
 
 /// Seeded RRT-Connect with certified segments: the independent oracle that a scene is solvable.
 /// Returns the path (start .. goal) or nothing within `max_samples`.
-inline std::optional<std::vector<Joints>> rrt_connect(const Problem& p, std::uint64_t seed,
-                                                      int max_samples = 4000, double max_step_rad = 0.25) {
+inline std::optional<std::vector<Joints>> rrt_connect(const Problem& p, std::uint64_t seed, int max_samples = 4000,
+                                                      double max_step_rad = 0.25) {
   const CollisionModel& model = *p.model;
   const Robot& robot = model.robot();
   std::mt19937_64 rng(seed);

@@ -88,11 +88,10 @@ inline std::string general_chain_urdf(const GeneralChain& c) {
     s += "  <link name=\"l" + std::to_string(k) + "\">\n";
     for (const UrdfCollisionSpec& col : c.collisions) {
       if (col.joint != static_cast<int>(k)) continue;
-      s += "    <collision><origin xyz=\"" + urdf_vec(col.xyz) + "\" rpy=\"" + urdf_vec(col.rpy) +
-           "\"/><geometry>";
-      s += col.length < 0 ? "<sphere radius=\"" + urdf_number(col.radius) + "\"/>"
-                          : "<cylinder radius=\"" + urdf_number(col.radius) + "\" length=\"" +
-                                urdf_number(col.length) + "\"/>";
+      s += "    <collision><origin xyz=\"" + urdf_vec(col.xyz) + "\" rpy=\"" + urdf_vec(col.rpy) + "\"/><geometry>";
+      s += col.length < 0
+               ? "<sphere radius=\"" + urdf_number(col.radius) + "\"/>"
+               : "<cylinder radius=\"" + urdf_number(col.radius) + "\" length=\"" + urdf_number(col.length) + "\"/>";
       s += "</geometry></collision>\n";
     }
     s += "  </link>\n";
@@ -100,8 +99,7 @@ inline std::string general_chain_urdf(const GeneralChain& c) {
   for (std::size_t k = 0; k < c.joints.size(); ++k) {
     const UrdfJointSpec& j = c.joints[k];
     s += "  <joint name=\"j" + std::to_string(k + 1) + "\" type=\"" + j.type + "\">\n";
-    s += "    <parent link=\"l" + std::to_string(k) + "\"/><child link=\"l" +
-         std::to_string(k + 1) + "\"/>\n";
+    s += "    <parent link=\"l" + std::to_string(k) + "\"/><child link=\"l" + std::to_string(k + 1) + "\"/>\n";
     s += "    <origin xyz=\"" + urdf_vec(j.xyz) + "\" rpy=\"" + urdf_vec(j.rpy) + "\"/>\n";
     if (j.type == "revolute") {
       s += "    <axis xyz=\"" + urdf_vec(j.axis) + "\"/>\n";
@@ -122,8 +120,7 @@ inline Eigen::Isometry3d urdf_pose(const Vec3& xyz, const Vec3& rpy) {
 }
 
 /// Reference: the child frame of every joint (fixed ones included), in the root frame.
-inline std::vector<Eigen::Isometry3d> general_chain_link_poses(const GeneralChain& c,
-                                                               const Joints& q) {
+inline std::vector<Eigen::Isometry3d> general_chain_link_poses(const GeneralChain& c, const Joints& q) {
   std::vector<Eigen::Isometry3d> out{Eigen::Isometry3d::Identity()};
   Eigen::Isometry3d t = Eigen::Isometry3d::Identity();
   int i = 0;

@@ -1,7 +1,6 @@
 // The scene generator: every kind's scenes satisfy the kind's definition
 // (scene_generator.hpp), their files read back to exactly the same scene through the scenario
 // parser and resolve_problem, and the output depends on (seed, kind, index) alone.
-#include "apfstar/io/scenario_problem.hpp"
 #include "apfstar/scenes/scene_generator.hpp"
 
 #include <gtest/gtest.h>
@@ -11,6 +10,7 @@
 #include "apfstar/collision/motion_check.hpp"
 #include "apfstar/geometry/distance.hpp"
 #include "apfstar/io/scenario_file.hpp"
+#include "apfstar/io/scenario_problem.hpp"
 #include "apfstar/kinematics/inverse.hpp"
 #include "apfstar/planning/problem.hpp"
 #include "test_support.hpp"

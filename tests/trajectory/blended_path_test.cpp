@@ -30,8 +30,7 @@ TEST(CornerBlend, IsTangentToBothLegsAndKeepsItsDeviation) {
     EXPECT_NEAR((arc.tangent(0) - u1).norm(), 0.0, 1e-9);
     EXPECT_NEAR((arc.tangent(arc.length) - u2).norm(), 0.0, 1e-9);
     // The ends lie on the legs, at most half of each leg from the corner.
-    const double l_in = (corner - arc.position(0)).norm(),
-                 l_out = (arc.position(arc.length) - corner).norm();
+    const double l_in = (corner - arc.position(0)).norm(), l_out = (arc.position(arc.length) - corner).norm();
     EXPECT_NEAR((corner - l_in * u1 - arc.position(0)).norm(), 0.0, 1e-9);
     EXPECT_NEAR((corner + l_out * u2 - arc.position(arc.length)).norm(), 0.0, 1e-9);
     EXPECT_LE(l_in, 0.5 * (corner - a).norm() + 1e-12);
@@ -61,8 +60,7 @@ TEST(BlendedPath, IsContinuousWithUnitTangentsAndCurvatureMatchingFiniteDifferen
   for (int i = 0; i < test::scaled(200); ++i) {
     std::vector<Joints> poly{Joints::Zero()};
     const int n = std::uniform_int_distribution<int>(2, 12)(rng);
-    for (int k = 0; k < n; ++k)
-      poly.push_back(poly.back() + test::uniform_in(rng, 0.02, 0.8) * random_unit(rng));
+    for (int k = 0; k < n; ++k) poly.push_back(poly.back() + test::uniform_in(rng, 0.02, 0.8) * random_unit(rng));
     std::vector<double> delta(poly.size() - 2);
     for (double& d : delta) d = test::uniform_in(rng, 0.0, 0.2);
     const BlendedPath p(poly, delta);
@@ -77,8 +75,8 @@ TEST(BlendedPath, IsContinuousWithUnitTangentsAndCurvatureMatchingFiniteDifferen
       if (k + 1 < p.pieces().size()) {
         const PathPiece& next = p.pieces()[k + 1];
         EXPECT_NEAR((piece.position(piece.length) - next.position(0)).norm(), 0.0, 1e-9);
-        const bool stop = std::any_of(p.stops().begin(), p.stops().end(),
-                                      [&](double s) { return std::fabs(s - next.s0) < 1e-12; });
+        const bool stop =
+            std::any_of(p.stops().begin(), p.stops().end(), [&](double s) { return std::fabs(s - next.s0) < 1e-12; });
         if (!stop) {
           EXPECT_NEAR((piece.tangent(piece.length) - next.tangent(0)).norm(), 0.0, 1e-9);
         }
@@ -94,8 +92,7 @@ TEST(BlendedPath, IsContinuousWithUnitTangentsAndCurvatureMatchingFiniteDifferen
       const double t = s - piece.s0, h = 1e-5;
       if (t < 2 * h || t > piece.length - 2 * h) continue;
       const Joints fd1 = (piece.position(t + h) - piece.position(t - h)) / (2 * h);
-      const Joints fd2 =
-          (piece.position(t + h) - 2 * piece.position(t) + piece.position(t - h)) / (h * h);
+      const Joints fd2 = (piece.position(t + h) - 2 * piece.position(t) + piece.position(t - h)) / (h * h);
       // Truncation h^2 |q'''| / 6 (|q'''| = 1 / r^2 on an arc) and rounding eps |q| / h.
       const double kappa = piece.kind == PathPiece::Kind::kArc ? 1.0 / piece.radius : 0.0;
       EXPECT_NEAR((fd1 - piece.tangent(t)).norm(), 0.0, 1e-9 + h * h * kappa * kappa);
@@ -134,23 +131,21 @@ TEST(CertifyPiece, NeverCertifiesAnArcThatDenseSamplingFindsColliding) {
   for (int i = 0; i < test::scaled(400); ++i) {
     const test::ZigZagCase c = test::random_zigzag(rng);
     for (std::size_t k = 1; k + 1 < c.path.size(); ++k) {
-      const PathPiece arc =
-          corner_blend(c.path[k - 1], c.path[k], c.path[k + 1], test::uniform_in(rng, 0.01, 1.0));
+      const PathPiece arc = corner_blend(c.path[k - 1], c.path[k], c.path[k + 1], test::uniform_in(rng, 0.01, 1.0));
       if (arc.kind != PathPiece::Kind::kArc) continue;
       const bool ok = certify_piece(*c.model, arc);
       (ok ? certified : rejected)++;
       if (ok) {
         for (int m = 0; m <= 400; ++m) {
-          EXPECT_GT(c.model->clearance_m(arc.position(arc.length * m / 400.0)), 0.0)
-              << i << " " << k;
+          EXPECT_GT(c.model->clearance_m(arc.position(arc.length * m / 400.0)), 0.0) << i << " " << k;
         }
       }
       // A sphere on a link at one point of the arc: the arc collides, whatever its chords do.
       c.model->geometry(arc.position(arc.length * test::uniform_in(rng, 0.05, 0.95)), g);
       const Capsule& cap = g.capsules[std::uniform_int_distribution<std::size_t>(0, 2)(rng)];
       std::vector<Sphere> spheres = c.model->obstacles();
-      spheres.push_back({cap.a_m + test::uniform_in(rng, 0, 1) * (cap.b_m - cap.a_m),
-                         test::uniform_in(rng, 0.002, 0.03)});
+      spheres.push_back(
+          {cap.a_m + test::uniform_in(rng, 0, 1) * (cap.b_m - cap.a_m), test::uniform_in(rng, 0.002, 0.03)});
       const CollisionModel blocked(c.model->robot(), spheres);
       EXPECT_FALSE(certify_piece(blocked, arc)) << i << " " << k;
       ++rejected;
@@ -170,8 +165,7 @@ TEST(CertifyPiece, KeepsTheMarginOnTheArcItself) {
     for (std::size_t k = 1; k + 1 < c.path.size(); ++k) {
       const PathPiece arc = corner_blend(c.path[k - 1], c.path[k], c.path[k + 1], 0.2);
       if (arc.kind != PathPiece::Kind::kArc || !certify_piece(*c.model, arc, keep)) continue;
-      for (int m = 0; m <= 100; ++m)
-        EXPECT_GE(c.model->clearance_m(arc.position(arc.length * m / 100.0)), 0.01);
+      for (int m = 0; m <= 100; ++m) EXPECT_GE(c.model->clearance_m(arc.position(arc.length * m / 100.0)), 0.01);
     }
   }
 }

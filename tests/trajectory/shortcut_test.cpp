@@ -1,10 +1,9 @@
 // The shortcut and smoothing passes: certified, never longer, same ends, deterministic; on 1,000
 // seeded zig-zag paths in random scenes, and on named cases.
-#include "apfstar/trajectory/shortening.hpp"
-
 #include <gtest/gtest.h>
 
 #include "apfstar/trajectory/blended_path.hpp"
+#include "apfstar/trajectory/shortening.hpp"
 #include "trajectory/trajectory_fixtures.hpp"
 
 namespace apfstar {
@@ -48,8 +47,7 @@ TEST(Shortcut, ThousandZigZagPathsStayCertifiedNeverLongerWithTheSameEnds) {
     if (s.motion.margin_m > 0) {
       // New segments keep the margin: the whole path keeps min(margin, the input's clearance).
       const double in_clear = check_path(*c.model, c.path).min_clearance_m;
-      EXPECT_GE(check_path(*c.model, r.path).min_clearance_m, std::min(0.005, in_clear) - 1e-12)
-          << i;
+      EXPECT_GE(check_path(*c.model, r.path).min_clearance_m, std::min(0.005, in_clear) - 1e-12) << i;
     }
     reruns += r.reruns;
     if (joint_length(r.path) < joint_length(c.path) - 1e-9) ++shorter;
@@ -61,8 +59,8 @@ TEST(Shortcut, ThousandZigZagPathsStayCertifiedNeverLongerWithTheSameEnds) {
   if (n >= 100) {
     EXPECT_GT(blocked, 0);
   }
-  std::printf("shortcut: %d of %d paths shorter, %d kept more than two waypoints, %d reruns\n",
-              shorter, n, blocked, reruns);
+  std::printf("shortcut: %d of %d paths shorter, %d kept more than two waypoints, %d reruns\n", shorter, n, blocked,
+              reruns);
 }
 
 TEST(Smoothing, ThousandZigZagPathsStayCertifiedNeverLongerWithTheSameEnds) {
@@ -79,8 +77,7 @@ TEST(Smoothing, ThousandZigZagPathsStayCertifiedNeverLongerWithTheSameEnds) {
       const SmoothingResult r = smooth_path(*c.model, *in, s);
       expect_valid_replacement(*c.model, *in, r.path, "case " + std::to_string(i));
       // Smoothing stays within delta of the path it smooths.
-      for (const Joints& q : r.path)
-        EXPECT_LE(test::distance_to_polyline(q, *in), s.deviation_rad + 1e-9) << i;
+      for (const Joints& q : r.path) EXPECT_LE(test::distance_to_polyline(q, *in), s.deviation_rad + 1e-9) << i;
       smoothed += r.smoothed_corners;
       kept += r.kept_corners;
     }

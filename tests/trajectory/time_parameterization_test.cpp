@@ -7,7 +7,6 @@
 #include <gtest/gtest.h>
 
 #include "apfstar/core/error.hpp"
-
 #include "apfstar/trajectory/shortening.hpp"
 #include "trajectory/trajectory_fixtures.hpp"
 
@@ -15,8 +14,7 @@ namespace apfstar {
 namespace {
 
 /// |v| and |a| within the limits (relative rounding 1e-12).
-void expect_within_limits(const TrajectoryState& st, const JointLimits& lim,
-                          const std::string& what) {
+void expect_within_limits(const TrajectoryState& st, const JointLimits& lim, const std::string& what) {
   for (int j = 0; j < kDof; ++j) {
     ASSERT_LE(std::fabs(st.velocity_rad_s[j]), lim.velocity_rad_s[j] * (1 + 1e-12))
         << what << " t=" << st.time_s << " joint " << j + 1;
@@ -26,9 +24,8 @@ void expect_within_limits(const TrajectoryState& st, const JointLimits& lim,
 }
 
 /// Every property of a timed path against the polyline it was made from.
-void expect_valid_trajectory(const CollisionModel& model, const std::vector<Joints>& path,
-                             const TimedPath& tp, const TimingSettings& ts, std::mt19937_64& rng,
-                             const std::string& what) {
+void expect_valid_trajectory(const CollisionModel& model, const std::vector<Joints>& path, const TimedPath& tp,
+                             const TimingSettings& ts, std::mt19937_64& rng, const std::string& what) {
   const Trajectory& tr = tp.trajectory;
   const JointLimits lim = joint_limits(model.robot(), ts.speed_scale);
   const double T = tr.duration_s();
@@ -48,8 +45,7 @@ void expect_valid_trajectory(const CollisionModel& model, const std::vector<Join
     const TrajectoryState& a = samples[k];
     expect_within_limits(a, lim, what);
     // Follows the path: within the largest blend deviation of the polyline; clear of obstacles.
-    ASSERT_LE(test::distance_to_polyline(a.position_rad, path), tp.max_deviation_rad + 1e-9)
-        << what;
+    ASSERT_LE(test::distance_to_polyline(a.position_rad, path), tp.max_deviation_rad + 1e-9) << what;
     ASSERT_GT(model.clearance_m(a.position_rad), 0.0) << what << " t=" << a.time_s;
     if (k + 1 == samples.size()) break;
     const TrajectoryState& b = samples[k + 1];
@@ -59,13 +55,11 @@ void expect_valid_trajectory(const CollisionModel& model, const std::vector<Join
     // Between samples: the exact state at random instants, and the mean-value bounds (the mean
     // velocity and mean acceleration over the interval are within the limits, and the reported
     // velocities integrate to the positions: trapezoid error <= a_max dt^2 / 4).
-    for (int m = 0; m < 3; ++m)
-      expect_within_limits(tr.at(a.time_s + test::uniform_in(rng, 0, dt)), lim, what);
+    for (int m = 0; m < 3; ++m) expect_within_limits(tr.at(a.time_s + test::uniform_in(rng, 0, dt)), lim, what);
     for (int j = 0; j < kDof; ++j) {
       const double dq = b.position_rad[j] - a.position_rad[j];
       ASSERT_LE(std::fabs(dq) / dt, lim.velocity_rad_s[j] * (1 + 1e-9)) << what;
-      ASSERT_LE(std::fabs(b.velocity_rad_s[j] - a.velocity_rad_s[j]) / dt,
-                lim.acceleration_rad_s2[j] * (1 + 1e-9))
+      ASSERT_LE(std::fabs(b.velocity_rad_s[j] - a.velocity_rad_s[j]) / dt, lim.acceleration_rad_s2[j] * (1 + 1e-9))
           << what << " t=" << a.time_s;
       ASSERT_NEAR(dq, 0.5 * dt * (a.velocity_rad_s[j] + b.velocity_rad_s[j]),
                   0.25 * lim.acceleration_rad_s2[j] * dt * dt + 1e-12)
@@ -153,9 +147,7 @@ TEST(TimeParameterization, TheSpeedScaleSlowsTheSameMotionDown) {
     half.speed_scale = 0.5;
     const TimedPath a = plan_trajectory(*c.model, c.path, full);
     const TimedPath b = plan_trajectory(*c.model, c.path, half);
-    EXPECT_NEAR(b.trajectory.duration_s(), 2.0 * a.trajectory.duration_s(),
-                1e-9 * a.trajectory.duration_s())
-        << i;
+    EXPECT_NEAR(b.trajectory.duration_s(), 2.0 * a.trajectory.duration_s(), 1e-9 * a.trajectory.duration_s()) << i;
     const TrajectoryState sa = a.trajectory.at(0.3 * a.trajectory.duration_s());
     const TrajectoryState sb = b.trajectory.at(0.6 * a.trajectory.duration_s());
     EXPECT_NEAR((sa.position_rad - sb.position_rad).norm(), 0.0, 1e-9) << i;
@@ -215,8 +207,7 @@ TEST(TimeParameterization, ZeroLengthPathsAndSampling) {
   const auto s = tr.sample(250);
   const double T = tr.duration_s();
   EXPECT_EQ(s.size(), static_cast<std::size_t>(std::ceil(T * 250 - 1e-9)) + 1);
-  for (std::size_t k = 0; k + 1 < s.size(); ++k)
-    EXPECT_EQ(s[k].time_s, static_cast<double>(k) / 250);
+  for (std::size_t k = 0; k + 1 < s.size(); ++k) EXPECT_EQ(s[k].time_s, static_cast<double>(k) / 250);
   EXPECT_EQ(s.back().time_s, T);
   EXPECT_THROW((void)joint_limits(irb120(), 0.0), std::invalid_argument);
   EXPECT_THROW((void)joint_limits(irb120(), 1.5), std::invalid_argument);

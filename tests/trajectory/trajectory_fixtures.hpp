@@ -30,8 +30,7 @@ struct ZigZagCase {
 /// are blocked.
 inline ZigZagCase random_zigzag(std::mt19937_64& rng) {
   const Robot robot = irb120();
-  const Capsule column{robot.base_column.start_m, robot.base_column.end_m,
-                       robot.base_column.radius_m};
+  const Capsule column{robot.base_column.start_m, robot.base_column.end_m, robot.base_column.radius_m};
   for (;;) {
     std::vector<Sphere> spheres;
     const int n = std::uniform_int_distribution<int>(1, 3)(rng);

@@ -126,8 +126,9 @@ TEST(PathFigure, RejectsEmptyPathsAndUnwritableFolders) {
   const Fixture f;
   ViewPath empty;
   EXPECT_EQ(error_of([&] { (void)write_path_figures("/tmp", f.scenario, {empty}); }), "path 1: the path is empty");
-  EXPECT_NE(error_of([&] { (void)write_path_figures("/proc/apfstar-no", f.scenario, f.paths); }).find("/proc/apfstar-no"),
-            std::string::npos);
+  EXPECT_NE(
+      error_of([&] { (void)write_path_figures("/proc/apfstar-no", f.scenario, f.paths); }).find("/proc/apfstar-no"),
+      std::string::npos);
 }
 
 TEST(PathFigure, PngConversionOfAMissingFileFailsWithItsName) {

@@ -2,20 +2,20 @@
 // self-contained and safe against text that would end its scripts, the start/goal rule, the
 // report reader's messages, and the size of the paper's Experiment II page. What the page does
 // in a browser is tested by tests/browser/viewer.test.mjs.
-#include "apfstar/io/scenario_problem.hpp"
 #include "apfstar/viewer/view_page.hpp"
 
 #include <gtest/gtest.h>
 
 #include <bit>
-#include <functional>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <nlohmann/json.hpp>
 #include <random>
 
 #include "apfstar/core/error.hpp"
 #include "apfstar/io/report_file.hpp"
+#include "apfstar/io/scenario_problem.hpp"
 #include "apfstar/planning/problem.hpp"
 #include "test_support.hpp"
 
@@ -25,10 +25,10 @@ namespace {
 using nlohmann::json;
 using test::error_of;
 
-#define REQUIRE_VIEWER()                                                                          \
-  if (!view_page_available()) {                                                                   \
-    GTEST_SKIP() << "*** SKIPPED: apfstar was built without the viewer page (node or "            \
-                    "viewer/node_modules missing; run ./scripts/setup.sh and rebuild)";           \
+#define REQUIRE_VIEWER()                                                                \
+  if (!view_page_available()) {                                                         \
+    GTEST_SKIP() << "*** SKIPPED: apfstar was built without the viewer page (node or "  \
+                    "viewer/node_modules missing; run ./scripts/setup.sh and rebuild)"; \
   }
 
 Scenario experiment_2() { return load_scenario(test::source_path("scenarios/paper-experiment-2.yaml")); }
@@ -74,7 +74,8 @@ TEST(ViewPage, EmbedsEveryWaypointExactlyAndTheRobotsDhConstants) {
     const json& p = d["paths"][i]["path"];
     ASSERT_EQ(p.size(), v.path.size());
     for (std::size_t k = 0; k < v.path.size(); ++k) {
-      for (int j = 0; j < kDof; ++j) ASSERT_EQ(p[k][j].get<double>(), v.path[k][j]) << "path " << i << " waypoint " << k;
+      for (int j = 0; j < kDof; ++j)
+        ASSERT_EQ(p[k][j].get<double>(), v.path[k][j]) << "path " << i << " waypoint " << k;
     }
   }
   EXPECT_EQ(d["paths"][0]["label"], "apf");
@@ -221,7 +222,8 @@ TEST(ViewPage, ReadsAReportAndNamesWhatIsWrongInOne) {
   EXPECT_EQ(err(R"({"path": []})"), "r.json: path: the path is empty");
   EXPECT_EQ(err(R"({"path": [[0,0,0,0,0,0],[0,0,0,0,0]]})"), "r.json: path[1]: expected 6 numbers, got 5");
   EXPECT_EQ(err(R"({"path": [[0,0,"x",0,0,0]]})"), "r.json: path[0][2]: expected a finite number, got \"x\"");
-  EXPECT_EQ(err(R"({"path": [[0,0,0,0,0,0]], "success": "yes"})"), "r.json: success: expected true or false, got \"yes\"");
+  EXPECT_EQ(err(R"({"path": [[0,0,0,0,0,0]], "success": "yes"})"),
+            "r.json: success: expected true or false, got \"yes\"");
   EXPECT_EQ(err(R"({"path": [[0,0,0,0,0,0]], "goal_joints": [1]})"), "r.json: goal_joints: expected 6 numbers, got 1");
   EXPECT_EQ(err(R"([1, 2])"), "r.json: expected a report (a JSON object), got array");
 }

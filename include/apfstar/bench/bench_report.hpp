@@ -22,7 +22,7 @@ struct BenchRun {
   double time_s = 0.0;                 ///< the planner's planning_time_s
   double shortening_time_s = 0.0;      ///< the pipeline's shortening stage (successes)
   /// The final path's measurements (successes): what `apfstar plan` reports for this run.
-  double path_length_m = 0.0;          ///< end effector, Cartesian
+  double path_length_m = 0.0;  ///< end effector, Cartesian
   double joint_path_length_rad = 0.0;
   double min_clearance_m = 0.0;        ///< certified path's smallest clearance
   double raw_path_length_m = 0.0;      ///< the planner's own path, before shortening
@@ -51,7 +51,7 @@ struct BenchRow {
 };
 
 struct BenchTarget {
-  std::string kind;  ///< a scene kind, or "all"
+  std::string kind;    ///< a scene kind, or "all"
   std::string target;  ///< "success", "time" or "path_length"
   bool met = false;
   bool evaluated = true;  ///< false when there was nothing to compare (met is then true)

@@ -50,11 +50,11 @@ struct LinkGeometry {
 struct ClosestPair {
   enum class Kind { kNone, kObstacle, kSelf };
   Kind kind = Kind::kNone;
-  int capsule = -1;  ///< index into CollisionModel::capsules()
-  int other = -1;    ///< obstacle index (kObstacle) or capsule index (kSelf)
+  int capsule = -1;                                             ///< index into CollisionModel::capsules()
+  int other = -1;                                               ///< obstacle index (kObstacle) or capsule index (kSelf)
   double distance_m = std::numeric_limits<double>::infinity();  ///< signed surface distance
-  Vec3 on_capsule_m = Vec3::Zero();  ///< closest point of the capsule's axis
-  Vec3 on_other_m = Vec3::Zero();    ///< sphere centre or the other capsule's axis point
+  Vec3 on_capsule_m = Vec3::Zero();                             ///< closest point of the capsule's axis
+  Vec3 on_other_m = Vec3::Zero();                               ///< sphere centre or the other capsule's axis point
 };
 
 /// How a caller's limit in CollisionModel::for_each_pair behaves, which decides how the loop runs
@@ -83,8 +83,7 @@ struct ModelCapsule {
 class CollisionModel {
  public:
   /// Robot capsules + its base column + the optional tool, and the obstacle spheres.
-  CollisionModel(const Robot& robot, std::vector<Sphere> obstacles,
-                 std::optional<ToolCapsule> tool = std::nullopt);
+  CollisionModel(const Robot& robot, std::vector<Sphere> obstacles, std::optional<ToolCapsule> tool = std::nullopt);
 
   [[nodiscard]] const Robot& robot() const { return robot_; }
   [[nodiscard]] const ForwardKinematics& kinematics() const { return fk_; }

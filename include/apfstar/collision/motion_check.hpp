@@ -37,8 +37,8 @@ struct SegmentCheck {
   bool budget_exhausted = false;
 };
 
-[[nodiscard]] SegmentCheck check_segment(const CollisionModel& model, const Joints& a,
-                                         const Joints& b, const MotionCheckSettings& settings = {});
+[[nodiscard]] SegmentCheck check_segment(const CollisionModel& model, const Joints& a, const Joints& b,
+                                         const MotionCheckSettings& settings = {});
 
 struct PathCheck {
   bool collision_free = false;

@@ -38,12 +38,11 @@ inline constexpr int kJoinedProbes = 256;
 [[nodiscard]] std::vector<Joints> joined_probe_configurations(const Robot& robot);
 
 /// Every pair (i < k) of `bodies`, classified.
-[[nodiscard]] std::vector<BodyPair> classify_body_pairs(const Robot& robot,
-                                                        const ForwardKinematics& fk,
+[[nodiscard]] std::vector<BodyPair> classify_body_pairs(const Robot& robot, const ForwardKinematics& fk,
                                                         const std::vector<RobotBody>& bodies);
 
 /// The checked pairs only, in order (i, k) with i < k.
-[[nodiscard]] std::vector<std::array<int, 2>> default_self_pairs(
-    const Robot& robot, const ForwardKinematics& fk, const std::vector<RobotBody>& bodies);
+[[nodiscard]] std::vector<std::array<int, 2>> default_self_pairs(const Robot& robot, const ForwardKinematics& fk,
+                                                                 const std::vector<RobotBody>& bodies);
 
 }  // namespace apfstar

@@ -65,8 +65,7 @@ namespace detail {
 
 /// Parameter of the point of the segment origin + u d, u in [0, 1], closest to p.
 /// len2 = d.squaredNorm(), precomputed by the caller.
-[[nodiscard]] inline double closest_parameter(const Vec3& origin, const Vec3& d, double len2,
-                                              const Vec3& p) noexcept {
+[[nodiscard]] inline double closest_parameter(const Vec3& origin, const Vec3& d, double len2, const Vec3& p) noexcept {
   return len2 > 0.0 ? clamp01((p - origin).dot(d) / len2) : 0.0;
 }
 
@@ -84,9 +83,8 @@ namespace detail {
 /// the valley t = t(s) has the sign that makes the clamped s0 optimal, and a clamped t keeps
 /// the t-derivative pointing out of the square after s is re-projected). tests/geometry/
 /// distance_test.cpp confirms it against brute force on 100,000 adversarial pairs.
-inline void segment_segment_parameters(const Vec3& a0, const Vec3& d1, const Vec3& b0,
-                                       const Vec3& b1, const Vec3& d2, double& s,
-                                       double& t) noexcept {
+inline void segment_segment_parameters(const Vec3& a0, const Vec3& d1, const Vec3& b0, const Vec3& b1, const Vec3& d2,
+                                       double& s, double& t) noexcept {
   const Vec3 r = a0 - b0;
   const double a = d1.squaredNorm();
   const double e = d2.squaredNorm();
@@ -113,15 +111,13 @@ inline void segment_segment_parameters(const Vec3& a0, const Vec3& d1, const Vec
 }  // namespace detail
 
 /// Closest point of segment [a,b] to p: parameter in [0,1]. Zero-length segment -> 0.
-[[nodiscard]] inline double closest_parameter_on_segment(const Vec3& a, const Vec3& b,
-                                                         const Vec3& p) noexcept {
+[[nodiscard]] inline double closest_parameter_on_segment(const Vec3& a, const Vec3& b, const Vec3& p) noexcept {
   const Vec3 d = b - a;
   return detail::closest_parameter(a, d, d.squaredNorm(), p);
 }
 
 /// Distance from p to the segment [a, b].
-[[nodiscard]] inline double point_segment_distance(const Vec3& a, const Vec3& b,
-                                                   const Vec3& p) noexcept {
+[[nodiscard]] inline double point_segment_distance(const Vec3& a, const Vec3& b, const Vec3& p) noexcept {
   const Vec3 d = b - a;
   const double u = detail::closest_parameter(a, d, d.squaredNorm(), p);
   return (a + u * d - p).norm();
@@ -129,8 +125,7 @@ inline void segment_segment_parameters(const Vec3& a0, const Vec3& d1, const Vec
 
 /// Exact closest points of two segments; robust for parallel, crossing, collinear-overlapping
 /// and zero-length segments (no NaN ever).
-[[nodiscard]] inline SegmentClosestPoints segment_segment_closest(const Vec3& a0, const Vec3& a1,
-                                                                  const Vec3& b0,
+[[nodiscard]] inline SegmentClosestPoints segment_segment_closest(const Vec3& a0, const Vec3& a1, const Vec3& b0,
                                                                   const Vec3& b1) noexcept {
   const Vec3 d1 = a1 - a0;
   const Vec3 d2 = b1 - b0;
@@ -154,8 +149,7 @@ inline void segment_segment_parameters(const Vec3& a0, const Vec3& d1, const Vec
 }
 
 /// |closest(axis, centre) - centre| - rc - rs. on_first_m: the axis point, on_second_m: the centre.
-[[nodiscard]] inline SurfaceDistance capsule_sphere_distance(const Capsule& c,
-                                                             const Sphere& s) noexcept {
+[[nodiscard]] inline SurfaceDistance capsule_sphere_distance(const Capsule& c, const Sphere& s) noexcept {
   const Vec3 d = c.b_m - c.a_m;
   const double u = detail::closest_parameter(c.a_m, d, d.squaredNorm(), s.center_m);
   SurfaceDistance out{0.0, c.a_m + u * d, s.center_m};
@@ -164,8 +158,7 @@ inline void segment_segment_parameters(const Vec3& a0, const Vec3& d1, const Vec
 }
 
 /// Axis-to-axis distance - r1 - r2. The points are the closest points of the two axes.
-[[nodiscard]] inline SurfaceDistance capsule_capsule_distance(const Capsule& c1,
-                                                              const Capsule& c2) noexcept {
+[[nodiscard]] inline SurfaceDistance capsule_capsule_distance(const Capsule& c1, const Capsule& c2) noexcept {
   const SegmentClosestPoints p = segment_segment_closest(c1.a_m, c1.b_m, c2.a_m, c2.b_m);
   return {p.distance_m - c1.radius_m - c2.radius_m, p.on_first_m, p.on_second_m};
 }
@@ -181,7 +174,12 @@ inline void segment_segment_parameters(const Vec3& a0, const Vec3& d1, const Vec
 /// spheres.
 struct CapsuleAxis {
   CapsuleAxis(const Capsule& c, const Vec3& d, double len2)
-      : ax(c.a_m.x()), ay(c.a_m.y()), az(c.a_m.z()), dx(d.x()), dy(d.y()), dz(d.z()),
+      : ax(c.a_m.x()),
+        ay(c.a_m.y()),
+        az(c.a_m.z()),
+        dx(d.x()),
+        dy(d.y()),
+        dz(d.z()),
         // A zero-length axis gives u = 0 (closest_parameter); dividing by 1 instead keeps the
         // loops free of branches and the division from trapping, and the zero axis masks it.
         divisor(len2 > 0.0 ? len2 : 1.0) {}
@@ -202,12 +200,11 @@ struct CapsuleAxis {
 /// branch-free loop over the spheres, which vectorizes. Compiled for x86-64 and for AVX2 and
 /// chosen when the program loads, so a portable binary computes four spheres per instruction
 /// where the CPU can. The pair loop calls it from CollisionModel::kWideFrom spheres on.
-void capsule_sphere_axis2_m2(const CapsuleAxis& axis, const SphereColumns& s, std::size_t first,
-                             std::size_t count, double* axis2_m2) noexcept;
+void capsule_sphere_axis2_m2(const CapsuleAxis& axis, const SphereColumns& s, std::size_t first, std::size_t count,
+                             double* axis2_m2) noexcept;
 
 /// Value-only capsule-capsule signed distance (same result as capsule_capsule_distance).
-[[nodiscard]] inline double capsule_capsule_distance_m(const Capsule& c1,
-                                                       const Capsule& c2) noexcept {
+[[nodiscard]] inline double capsule_capsule_distance_m(const Capsule& c1, const Capsule& c2) noexcept {
   return segment_segment_distance(c1.a_m, c1.b_m, c2.a_m, c2.b_m) - c1.radius_m - c2.radius_m;
 }
 

@@ -25,31 +25,27 @@ enum class ExportFormat { kRapid, kTrajectoryCsv, kTrajectoryJson };
 [[nodiscard]] std::optional<ExportFormat> parse_export_format(const std::string& name);
 /// A comma-separated list ("rapid,trajectory-csv"); raises InputError naming `option` for an
 /// unknown, repeated or empty entry.
-[[nodiscard]] std::vector<ExportFormat> parse_export_formats(const std::string& list,
-                                                             const std::string& option);
+[[nodiscard]] std::vector<ExportFormat> parse_export_formats(const std::string& list, const std::string& option);
 
 // ---- Trajectory CSV: header t,q1..q6,v1..v6,a1..a6 (s, rad, rad/s, rad/s^2), one row per sample,
 // every number in its shortest form that reads back exactly.
 
 [[nodiscard]] std::string trajectory_csv(std::span<const TrajectoryState> samples);
 /// Raises InputError naming `name`, the line and the column.
-[[nodiscard]] std::vector<TrajectoryState> read_trajectory_csv(const std::string& text,
-                                                               const std::string& name);
+[[nodiscard]] std::vector<TrajectoryState> read_trajectory_csv(const std::string& text, const std::string& name);
 
 // ---- ROS JointTrajectory (trajectory_msgs/msg/JointTrajectory) as JSON: header {stamp, frame_id},
 // joint_names, points [{positions, velocities, accelerations, effort: [], time_from_start {sec,
 // nanosec}}]. Times are rounded to the nanosecond.
 
-[[nodiscard]] nlohmann::json joint_trajectory_json(std::span<const TrajectoryState> samples,
-                                                   const Robot& robot);
+[[nodiscard]] nlohmann::json joint_trajectory_json(std::span<const TrajectoryState> samples, const Robot& robot);
 
 struct JointTrajectoryFile {
   std::vector<std::string> joint_names;
   std::vector<TrajectoryState> points;  ///< time_s = sec + nanosec 1e-9
 };
 /// Raises InputError naming `name` and the key.
-[[nodiscard]] JointTrajectoryFile read_joint_trajectory_json(const std::string& text,
-                                                             const std::string& name);
+[[nodiscard]] JointTrajectoryFile read_joint_trajectory_json(const std::string& text, const std::string& name);
 
 // ---- ABB RAPID module.
 
@@ -147,7 +143,7 @@ struct PlanReport {
   std::vector<Joints> path;
   TimingSettings timing;
   std::string planner;
-  std::string scenario;  ///< the scenario file as `plan` was given it
+  std::string scenario;     ///< the scenario file as `plan` was given it
   nlohmann::json document;  ///< the whole report (for scenario_of_report)
 };
 [[nodiscard]] PlanReport read_plan_report(const std::string& file);

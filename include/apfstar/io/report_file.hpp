@@ -18,8 +18,8 @@ namespace apfstar {
 
 /// The report's JSON object: every field of INTERFACE.md's report.json table, plus `status`,
 /// `start_joints`, `goal_position`, `scenario` and `waypoints`.
-[[nodiscard]] nlohmann::json report_json(const Problem& problem, const PlanResult& result,
-                                         const PathMetrics& metrics, const std::string& scenario_file);
+[[nodiscard]] nlohmann::json report_json(const Problem& problem, const PlanResult& result, const PathMetrics& metrics,
+                                         const std::string& scenario_file);
 
 /// The report of a pipeline run (pipeline/pipeline.hpp): as above for the planner's result, then
 /// `path`, `path_length_m`, `joint_path_length_rad`, `waypoints`, `min_clearance_m` and

@@ -35,7 +35,7 @@ struct Scenario {
   Robot robot;
   ConfigSpec start;
   ConfigSpec goal;
-  std::vector<Sphere> obstacles;    ///< boxes and point sets already bounded (Eq. 3, Welzl)
+  std::vector<Sphere> obstacles;  ///< boxes and point sets already bounded (Eq. 3, Welzl)
   std::vector<std::string> obstacle_where;
   std::optional<ToolCapsule> tool;
   PlannerSettings planner;
@@ -56,7 +56,7 @@ struct Scenario {
 
 /// Applies one `planner` key given as text (the command line's --set KEY=VALUE), with the same
 /// checks as the file; `where` names the source in errors.
-void apply_planner_setting(PlannerSettings& settings, const std::string& key,
-                           const std::string& value, const std::string& where);
+void apply_planner_setting(PlannerSettings& settings, const std::string& key, const std::string& value,
+                           const std::string& where);
 
 }  // namespace apfstar

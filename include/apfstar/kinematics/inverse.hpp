@@ -45,8 +45,7 @@ class ClosedFormIk {
   /// centre on joint 1's axis q1 is set to `singular_q1` (and its +pi partner). The
   /// one-argument form uses 0 for both.
   void solve(const Frame& flange_pose, IkSolutionSet& out) const;
-  void solve(const Frame& flange_pose, IkSolutionSet& out, double singular_q1,
-             double singular_q4) const;
+  void solve(const Frame& flange_pose, IkSolutionSet& out, double singular_q1, double singular_q4) const;
 
   [[nodiscard]] const Joints& lower_limits() const { return lo_; }
   [[nodiscard]] const Joints& upper_limits() const { return hi_; }
@@ -61,12 +60,12 @@ class ClosedFormIk {
   Joints lo_ = Joints::Zero(), hi_ = Joints::Zero();
   std::array<double, kDof> offset_{};
   std::array<int, kDof> k_first_{}, k_last_{};  // range of 2 pi multiples worth trying
-  double d1_ = 0, a1_ = 0, s_alpha1_ = 1;  // joint 1 row
+  double d1_ = 0, a1_ = 0, s_alpha1_ = 1;       // joint 1 row
   double a2_ = 0;
-  double dz_ = 0;                          // d2 + d3: offset along the parallel axes 2, 3
+  double dz_ = 0;  // d2 + d3: offset along the parallel axes 2, 3
   double s_alpha3_ = 1;
-  double forearm_ = 0;                     // L = sqrt(a3^2 + d4^2)
-  double cos_phi_ = 1, sin_phi_ = 0;       // phi = atan2(-sin(alpha3) d4, a3)
+  double forearm_ = 0;                // L = sqrt(a3^2 + d4^2)
+  double cos_phi_ = 1, sin_phi_ = 0;  // phi = atan2(-sin(alpha3) d4, a3)
   double s_alpha4_ = 1, s_alpha5_ = 1;
   double d6_ = 0, a6_ = 0, cos_alpha6_ = 1, sin_alpha6_ = 0;
 };
@@ -76,8 +75,7 @@ class ClosedFormIk {
 /// Uses the closed form when the robot has one (with the reference's q1/q4 as the singularity
 /// convention), numeric IK otherwise (then at most one solution: DLS from the reference, then
 /// from the reference with q4..q6 varied).
-[[nodiscard]] std::vector<Joints> solve_pose(const Robot& robot, const Frame& flange_pose,
-                                             const Joints& reference);
+[[nodiscard]] std::vector<Joints> solve_pose(const Robot& robot, const Frame& flange_pose, const Joints& reference);
 
 /// Position-only goal for the flange origin. The rule (docs/paper-notes.md, "IK solution rule"):
 /// first, keep the reference configuration's flange orientation and take the closed-form
@@ -89,8 +87,7 @@ class ClosedFormIk {
 /// first; then the other closed-form solutions of the preferred one's pose, closest first.
 /// Every returned solution is within the limits and reaches the position within 1e-9 m.
 /// Empty when the position is unreachable within the limits.
-[[nodiscard]] std::vector<Joints> solve_position(const Robot& robot, const Vec3& position_m,
-                                                 const Joints& reference);
+[[nodiscard]] std::vector<Joints> solve_position(const Robot& robot, const Vec3& position_m, const Joints& reference);
 
 /// A sentence saying why a position cannot be reached (outside the reach sphere, inside the
 /// inner void, or outside the joint limits), for error messages. Distances are measured from

@@ -35,8 +35,7 @@ struct NumericIkSettings {
 /// it returns when that step falls below 1e-9 rad, or at max_iterations the latest iterate that
 /// was on the target. Near a singularity a seed may converge onto a neighbouring branch, or
 /// (when that branch lies beyond a limit) fail.
-[[nodiscard]] std::optional<Joints> solve_numeric(const Robot& robot, const Frame& target,
-                                                  const Joints& seed,
+[[nodiscard]] std::optional<Joints> solve_numeric(const Robot& robot, const Frame& target, const Joints& seed,
                                                   const NumericIkSettings& settings = {});
 
 }  // namespace apfstar

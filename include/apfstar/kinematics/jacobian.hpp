@@ -14,7 +14,7 @@ using PositionJacobian = Eigen::Matrix<double, 3, kDof>;
 
 /// 3xN position Jacobian of a point fixed on link `link` (frame `link`, 0..6), given in the
 /// base frame as `point_m`. Columns of joints beyond `link` are zero.
-[[nodiscard]] PositionJacobian point_jacobian(const ForwardKinematics& fk, const FrameSet& frames,
-                                              int link, const Vec3& point_m);
+[[nodiscard]] PositionJacobian point_jacobian(const ForwardKinematics& fk, const FrameSet& frames, int link,
+                                              const Vec3& point_m);
 
 }  // namespace apfstar

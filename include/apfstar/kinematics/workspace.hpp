@@ -26,13 +26,10 @@ struct WorkspaceCallbacks {
 
 /// Streams `samples` seeded samples; memory stays constant whatever the count.
 /// The same seed gives the same samples on every platform (own uniform mapping of mt19937_64).
-[[nodiscard]] WorkspaceBounds sample_workspace(const Robot& robot, std::int64_t samples,
-                                               std::uint64_t seed,
+[[nodiscard]] WorkspaceBounds sample_workspace(const Robot& robot, std::int64_t samples, std::uint64_t seed,
                                                const WorkspaceCallbacks& callbacks = {});
 
 /// Uniform double in [0, 1) from 53 random bits: portable, unlike std::uniform_real_distribution.
-inline double unit_uniform(std::uint64_t bits) {
-  return static_cast<double>(bits >> 11) * 0x1.0p-53;
-}
+inline double unit_uniform(std::uint64_t bits) { return static_cast<double>(bits >> 11) * 0x1.0p-53; }
 
 }  // namespace apfstar

@@ -46,17 +46,17 @@ struct ShorteningOutcome {
 
 /// Each stage's wall time (s); 0 for a stage that did not run.
 struct StageTimes {
-  double planning_s = 0.0;     ///< the planner's own planning_time_s
-  double measuring_s = 0.0;    ///< certifying and measuring the planner's path
-  double shortening_s = 0.0;   ///< shortcuts, smoothing and the final path's re-certification
-  double trajectory_s = 0.0;   ///< time parameterization
+  double planning_s = 0.0;    ///< the planner's own planning_time_s
+  double measuring_s = 0.0;   ///< certifying and measuring the planner's path
+  double shortening_s = 0.0;  ///< shortcuts, smoothing and the final path's re-certification
+  double trajectory_s = 0.0;  ///< time parameterization
 };
 
 struct PipelineResult {
-  PlanResult planner;      ///< status, message, iterations, local minima and the raw path
-  PathMetrics raw;         ///< measure_path of planner.path
+  PlanResult planner;        ///< status, message, iterations, local minima and the raw path
+  PathMetrics raw;           ///< measure_path of planner.path
   std::vector<Joints> path;  ///< the final path: shortened and smoothed, else the planner's
-  PathMetrics metrics;     ///< measure_path of `path`
+  PathMetrics metrics;       ///< measure_path of `path`
   ShorteningOutcome shortening;
   /// The trajectory along `path` with the settings that made it and the limits it keeps; only
   /// for a successful plan with PipelineOptions::time.
@@ -66,9 +66,7 @@ struct PipelineResult {
   StageTimes times;
 
   /// The planner reached the goal and both its path and the final path are certified.
-  [[nodiscard]] bool success() const {
-    return planner.success() && raw.collision_free && metrics.collision_free;
-  }
+  [[nodiscard]] bool success() const { return planner.success() && raw.collision_free && metrics.collision_free; }
 };
 
 /// The timing settings of problem.settings.trajectory, blends keeping `clearance_m`.

@@ -18,15 +18,14 @@ namespace apfstar {
 /// renormalised to step_rad (repeated until no such component is left); then a component that
 /// would cross a limit stops on it. Returns q itself when no component is left (every joint that
 /// the direction moves is pinned at a limit).
-[[nodiscard]] Joints limited_step(const Robot& robot, const Joints& q, const Joints& direction,
-                                  double step_rad);
+[[nodiscard]] Joints limited_step(const Robot& robot, const Joints& q, const Joints& direction, double step_rad);
 
 /// Classical APF in joint space: tau = J_ee(q)^T F(X(q)), the Cartesian force of Eqs. (11)-(14)
 /// on the flange mapped to joint space by the Jacobian transpose (the joint "torques" of the
 /// virtual force, the standard Khatib mapping; no inverse kinematics, no pseudo-inverse). Since
 /// F = -grad_X U, tau = -grad_q U(X(q)) exactly: the step descends the Cartesian potential.
-[[nodiscard]] Joints classical_joint_force(const ForwardKinematics& fk,
-                                           const CartesianPotential& field, const Joints& q);
+[[nodiscard]] Joints classical_joint_force(const ForwardKinematics& fk, const CartesianPotential& field,
+                                           const Joints& q);
 
 /// The straight-line finish rule (docs/planners.md): a certified segment to the goal is tried at
 /// the start, every `every` iterations, and at every iteration once within `radius_rad` (max

@@ -25,8 +25,8 @@
 #include <random>
 #include <vector>
 
-#include "apfstar/planning/budget.hpp"
 #include "apfstar/planning/astar.hpp"
+#include "apfstar/planning/budget.hpp"
 #include "apfstar/planning/potential.hpp"
 #include "apfstar/planning/problem.hpp"
 
@@ -45,8 +45,7 @@ struct VirtualTarget {
 
 /// The candidates of the rule above around `stuck` (deterministic; untried, sight unknown).
 [[nodiscard]] std::vector<VirtualTarget> virtual_target_candidates(const Problem& problem,
-                                                                   const JointPotential& potential,
-                                                                   const Joints& stuck,
+                                                                   const JointPotential& potential, const Joints& stuck,
                                                                    std::mt19937_64& rng);
 
 /// A local minimum met during planning, with its candidates.

@@ -34,11 +34,11 @@
 namespace apfstar {
 
 struct AStarSettings {
-  double step_rad = deg_to_rad(0.5);     ///< mu
-  double weight = 1.0;                   ///< w of f = g + w h
-  bool full_neighbourhood = false;       ///< 3^6 - 1 neighbours instead of 12
-  std::int64_t max_expansions = 3000;    ///< for this search
-  GoalConnectRule connect{0, 0.0};       ///< analytic expansion toward the target (off: 0, 0)
+  double step_rad = deg_to_rad(0.5);   ///< mu
+  double weight = 1.0;                 ///< w of f = g + w h
+  bool full_neighbourhood = false;     ///< 3^6 - 1 neighbours instead of 12
+  std::int64_t max_expansions = 3000;  ///< for this search
+  GoalConnectRule connect{0, 0.0};     ///< analytic expansion toward the target (off: 0, 0)
   std::array<bool, kDof> active{true, true, true, true, true, true};  ///< joints that may move
   MotionCheckSettings motion;
 };
@@ -54,8 +54,8 @@ struct AStarOutcome {
     kBudget,          ///< the shared iteration or time budget spent
   };
   Status status = Status::kExhausted;
-  double cost_rad = 0.0;        ///< joint length of the appended path (kReached)
-  std::int64_t expansions = 0;  ///< nodes expanded (each is one iteration of the budget)
+  double cost_rad = 0.0;            ///< joint length of the appended path (kReached)
+  std::int64_t expansions = 0;      ///< nodes expanded (each is one iteration of the budget)
   Joints nearest = Joints::Zero();  ///< the expanded node closest to the target (Chebyshev)
 };
 
@@ -68,8 +68,8 @@ class JointAStar {
 
   /// Searches from `from` (certified free) to `target`; on kReached appends the path (without
   /// `from`, ending exactly at `target`) to `path`.
-  AStarOutcome search(const Joints& from, const Joints& target, const AStarSettings& settings,
-                      PlanBudget& budget, std::vector<Joints>& path);
+  AStarOutcome search(const Joints& from, const Joints& target, const AStarSettings& settings, PlanBudget& budget,
+                      std::vector<Joints>& path);
 
   /// After a search: appends the certified lattice path from `from` to the expanded node
   /// closest to the target (AStarOutcome::nearest), without `from`: the partial path of a

@@ -32,10 +32,7 @@ class PlanBudget {
 
   /// Starts the time budget now, on `clock`.
   PlanBudget(std::int64_t max_iterations, double time_limit_s, BudgetClock clock = steady_clock_s)
-      : max_iterations_(max_iterations),
-        time_limit_s_(time_limit_s),
-        clock_(std::move(clock)),
-        start_s_(clock_()) {}
+      : max_iterations_(max_iterations), time_limit_s_(time_limit_s), clock_(std::move(clock)), start_s_(clock_()) {}
 
   /// Counts one iteration. False (and nothing counted) when the iteration or time budget is
   /// spent; then iterations_spent() or time_spent() says which.

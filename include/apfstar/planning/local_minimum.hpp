@@ -19,9 +19,9 @@ namespace apfstar {
 
 struct LocalMinimumRule {
   static constexpr int kMaxWindow = 64;
-  int window = 10;                ///< W, in steps (2..kMaxWindow)
-  double progress = 0.25;         ///< fraction of W * lambda
-  double decrease = 1e-3;         ///< relative fall of the potential over the window
+  int window = 10;         ///< W, in steps (2..kMaxWindow)
+  double progress = 0.25;  ///< fraction of W * lambda
+  double decrease = 1e-3;  ///< relative fall of the potential over the window
 };
 
 class LocalMinimumDetector {

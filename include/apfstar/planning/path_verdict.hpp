@@ -33,8 +33,7 @@ struct PathVerdict {
 
   /// A path a successful `plan` could have returned.
   [[nodiscard]] bool planned_success() const {
-    return waypoint_outside_limits < 0 && starts_at_start && reaches_goal &&
-           segments.collision_free;
+    return waypoint_outside_limits < 0 && starts_at_start && reaches_goal && segments.collision_free;
   }
 };
 
@@ -66,14 +65,12 @@ enum class PathUse {
 /// The one re-certification of a planner's success, for `apfstar bench`, the OMPL baselines and the
 /// tests: a path from the start, within the limits, every segment certified with the problem's
 /// clearance_margin_m, to the goal. Why not in words (path_failure, or "the path is empty").
-[[nodiscard]] std::optional<std::string> certification_failure(const Problem& problem,
-                                                               const std::vector<Joints>& path);
+[[nodiscard]] std::optional<std::string> certification_failure(const Problem& problem, const std::vector<Joints>& path);
 
 /// Raises InputError "FILE: " + path_failure(...) for the first failure that `use` does not allow
 /// (start and goal only when judged against a problem; kExport requires that), with a hint for a
 /// file: ": not the scenario it was planned in?" after a wrong start, ": nothing to export" after
 /// a missed goal.
-void require_path(const PathVerdict& verdict, const CollisionModel& model, const std::string& file,
-                  PathUse use);
+void require_path(const PathVerdict& verdict, const CollisionModel& model, const std::string& file, PathUse use);
 
 }  // namespace apfstar

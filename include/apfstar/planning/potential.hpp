@@ -37,7 +37,6 @@
 
 namespace apfstar {
 
-
 /// Distances below this are treated as this (the fields are only evaluated at certified,
 /// collision-free configurations; this keeps them finite if they are not).
 inline constexpr double kMinRepulsionDistance_m = 1e-9;

@@ -21,7 +21,7 @@ struct Problem {
 
 /// A problem by hand: `goal_position_m` is the flange position at `goal` (forward kinematics),
 /// as resolve_problem (io/scenario_problem.hpp) derives it for a scenario's goal joints.
-[[nodiscard]] Problem make_problem(std::shared_ptr<const CollisionModel> model, const Joints& start,
-                                   const Joints& goal, PlannerSettings settings = {});
+[[nodiscard]] Problem make_problem(std::shared_ptr<const CollisionModel> model, const Joints& start, const Joints& goal,
+                                   PlannerSettings settings = {});
 
 }  // namespace apfstar

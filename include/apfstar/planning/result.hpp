@@ -10,12 +10,12 @@
 namespace apfstar {
 
 enum class PlanStatus {
-  kReached,           ///< the path ends at the goal and every segment is certified free
-  kLocalMinimum,      ///< a potential-field planner stopped in a local minimum (no escape)
-  kIterationBudget,   ///< max_iterations spent
-  kTimeBudget,        ///< time_limit_s spent
-  kNoPath,            ///< a search exhausted its space without reaching the goal
-  kBlocked,           ///< the next step would collide and the planner has no way around
+  kReached,          ///< the path ends at the goal and every segment is certified free
+  kLocalMinimum,     ///< a potential-field planner stopped in a local minimum (no escape)
+  kIterationBudget,  ///< max_iterations spent
+  kTimeBudget,       ///< time_limit_s spent
+  kNoPath,           ///< a search exhausted its space without reaching the goal
+  kBlocked,          ///< the next step would collide and the planner has no way around
 };
 
 [[nodiscard]] const char* to_string(PlanStatus status);

@@ -70,8 +70,8 @@ struct EscapeSettings {
 
 /// OMPL's baselines (include/apfstar/baselines/ompl_planner.hpp).
 struct OmplSettings {
-  bool simplify = true;   ///< OMPL's path simplification of the found path
-  double range_rad = 0.0; ///< extension distance of rrt-connect and rrt-star; 0: OMPL's default
+  bool simplify = true;    ///< OMPL's path simplification of the found path
+  double range_rad = 0.0;  ///< extension distance of rrt-connect and rrt-star; 0: OMPL's default
   /// true: prm, rrt-star and bit-star stop at their first path; false: they refine it until the
   /// time limit.
   bool first_solution = false;

@@ -92,8 +92,7 @@ class BlendedPath {
 
 /// The blend of one corner (points a, corner, b) with deviation delta, as described above; an arc
 /// piece with s0 = 0, or a line piece of zero length when the corner is straight or a reversal.
-[[nodiscard]] PathPiece corner_blend(const Joints& a, const Joints& corner, const Joints& b,
-                                     double delta_rad);
+[[nodiscard]] PathPiece corner_blend(const Joints& a, const Joints& corner, const Joints& b, double delta_rad);
 
 /// Certifies the motion along an arc piece itself (not its chords): the arc is split into chords
 /// whose distance from the arc (the sagitta h) is at most `max_sagitta_rad`; each chord is
@@ -101,8 +100,7 @@ class BlendedPath {
 /// radian, Cauchy-Schwarz over motion_bound_m) at which any checked pair can close, so the arc
 /// keeps the settings' margin. Line pieces are certified by one check_segment.
 [[nodiscard]] bool certify_piece(const CollisionModel& model, const PathPiece& piece,
-                                 const MotionCheckSettings& settings = {},
-                                 double max_sagitta_rad = 1e-4);
+                                 const MotionCheckSettings& settings = {}, double max_sagitta_rad = 1e-4);
 
 /// The largest rate (m per rad of joint-space displacement, Euclidean) at which any pair checked by
 /// the model (capsule-obstacle, self-collision) can close: the factor of certify_piece's margin.

@@ -50,8 +50,7 @@ struct ShortcutResult {
 /// with flange_path_length_m itself; if the coarse decisions added up to a longer path, the pass
 /// is redone deciding on the metric, and failing that the input is kept. Each redo counts in
 /// `reruns`. Paths of fewer than three waypoints are returned as given. Deterministic for a seed.
-[[nodiscard]] ShortcutResult shortcut_path(const CollisionModel& model,
-                                           std::span<const Joints> path,
+[[nodiscard]] ShortcutResult shortcut_path(const CollisionModel& model, std::span<const Joints> path,
                                            const ShortcutSettings& settings = {});
 
 }  // namespace apfstar

@@ -128,8 +128,8 @@ class Trajectory {
 /// What plan_trajectory did to the corners.
 struct TimedPath {
   Trajectory trajectory;
-  int blended_corners = 0;  ///< corners passed on a certified blend
-  int stopped_corners = 0;  ///< corners where the motion stops (blend not certified, or reversal)
+  int blended_corners = 0;         ///< corners passed on a certified blend
+  int stopped_corners = 0;         ///< corners where the motion stops (blend not certified, or reversal)
   double max_deviation_rad = 0.0;  ///< the largest blend deviation from a corner used
 };
 

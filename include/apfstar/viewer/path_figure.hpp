@@ -34,8 +34,7 @@ struct PathFigureOptions {
 /// of the files written, SVGs first. Raises InputError when DIR is not writable, a path is empty,
 /// or rsvg-convert fails.
 std::vector<std::string> write_path_figures(const std::string& dir, const Scenario& scenario,
-                                            const std::vector<ViewPath>& paths,
-                                            const PathFigureOptions& options = {});
+                                            const std::vector<ViewPath>& paths, const PathFigureOptions& options = {});
 
 /// Converts an SVG file to PNG with rsvg-convert (no shell). Returns false, writing nothing, when
 /// rsvg-convert is not installed; raises InputError naming the file when it fails. Atomic.

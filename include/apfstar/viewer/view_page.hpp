@@ -6,12 +6,11 @@
 #pragma once
 
 #include <cstdint>
+#include <nlohmann/json_fwd.hpp>
 #include <optional>
 #include <span>
 #include <string>
 #include <vector>
-
-#include <nlohmann/json_fwd.hpp>
 
 #include "apfstar/io/scenario_file.hpp"
 #include "apfstar/pipeline/pipeline.hpp"
@@ -20,18 +19,18 @@ namespace apfstar {
 
 /// One path to show, with what a report.json says about it (INTERFACE.md's `report.json`).
 struct ViewPath {
-  std::string label;        ///< legend text; empty: the planner's name (or "path N")
-  std::string planner;      ///< report `planner`
-  std::string status;       ///< report `status` (`reached`, `local_minimum`, ...); may be empty
-  bool success = false;     ///< report `success`
-  std::string message;      ///< report `message`
-  std::string scenario;     ///< report `scenario`: the scenario file as the report names it
-  std::string source;       ///< the file the path was read from (empty when built in code)
-  std::vector<Joints> path; ///< radians, start first; at least one waypoint, all finite
+  std::string label;                      ///< legend text; empty: the planner's name (or "path N")
+  std::string planner;                    ///< report `planner`
+  std::string status;                     ///< report `status` (`reached`, `local_minimum`, ...); may be empty
+  bool success = false;                   ///< report `success`
+  std::string message;                    ///< report `message`
+  std::string scenario;                   ///< report `scenario`: the scenario file as the report names it
+  std::string source;                     ///< the file the path was read from (empty when built in code)
+  std::vector<Joints> path;               ///< radians, start first; at least one waypoint, all finite
   std::optional<Joints> goal_joints;      ///< report `goal_joints`
   std::optional<Vec3> goal_position_m;    ///< report `goal_position`
   std::optional<double> min_clearance_m;  ///< report `min_clearance_m` (null: nothing to hit)
-  std::string color;        ///< "#rrggbb"; empty: the next color of view_palette()
+  std::string color;                      ///< "#rrggbb"; empty: the next color of view_palette()
 };
 
 /// A report.json object as a ViewPath. `where` names the report in errors. Raises InputError
@@ -42,8 +41,7 @@ struct ViewPath {
 /// A pipeline run as a ViewPath, without going through its report: the final path, the
 /// planner's name, status and message, the problem's goal, the final path's clearance.
 /// `scenario`: the scenario file as the report would name it.
-[[nodiscard]] ViewPath view_path_of(const Problem& problem, const PipelineResult& result,
-                                    const std::string& scenario);
+[[nodiscard]] ViewPath view_path_of(const Problem& problem, const PipelineResult& result, const std::string& scenario);
 
 /// Reads a report.json, or a path.csv (decided by the content; a CSV sets `path` only).
 /// Raises InputError naming the file.
