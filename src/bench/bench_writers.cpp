@@ -12,7 +12,7 @@ using bench_text::percent;
 const char* target_title(const std::string& target) {
   if (target == "success") return "apf-astar solves >= 99% of the scenes rrt-connect solves";
   if (target == "time") return "apf-astar's median planning time < rrt-connect's";
-  return "apf-astar's median end-effector path <= rrt-connect's (simplified)";
+  return "apf-astar's median end-effector path <= rrt-connect's (final paths)";
 }
 
 nlohmann::ordered_json optional_json(const std::optional<double>& v) {
