@@ -47,7 +47,10 @@ TEST(Layers, EveryIncludeIsOfItsOwnLayerOrOneBelow) {
     for (const auto& e : fs::recursive_directory_iterator(test::source_path(root))) {
       if (!e.is_regular_file()) continue;
       const fs::path rel = fs::relative(e.path(), test::source_path(root));
-      const std::string folder = rel.begin()->string();
+      // A header directly in include/apfstar is the umbrella (apfstar.hpp): of the io layer, the
+      // top of what a planning program links (below the bench and the viewer).
+      const bool umbrella = std::next(rel.begin()) == rel.end() && std::string(root) == "include/apfstar";
+      const std::string folder = umbrella ? "io" : rel.begin()->string();
       const auto layer = layer_of_folder().find(folder);
       ASSERT_NE(layer, layer_of_folder().end()) << "a folder that belongs to no layer: " << e.path();
       ++files;

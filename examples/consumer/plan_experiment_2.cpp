@@ -4,9 +4,7 @@
 #include <cstdio>
 #include <exception>
 
-#include "apfstar/core/error.hpp"
-#include "apfstar/io/scenario_problem.hpp"
-#include "apfstar/pipeline/pipeline.hpp"
+#include "apfstar/apfstar.hpp"  // the umbrella: everything a planning program needs
 
 int main(int argc, char** argv) {
   if (argc != 2) {
