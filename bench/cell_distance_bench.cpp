@@ -21,6 +21,7 @@
 #include <vector>
 
 #include "apfstar/geometry/cell_distance.hpp"
+#include "cpu_time_reporter.hpp"
 #include "fcl_shapes.hpp"
 
 namespace {
@@ -203,51 +204,35 @@ BENCHMARK(BM_CapsuleCylinder_Fcl)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_CapsuleHalfSpace_Ours)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_CapsuleHalfSpace_Fcl)->Unit(benchmark::kMicrosecond);
 
-/// The console table, then ns per query and FCL / ours ratios.
-class RatioReporter : public benchmark::ConsoleReporter {
- public:
-  RatioReporter() : benchmark::ConsoleReporter(OO_Tabular) {}  // no colour codes in logs
+/// CPU ns per query of the benchmark `name` (each iteration runs kPairs queries).
+double ns(const apfstar::bench::CpuTimeReporter& reporter, const std::string& name) {
+  return reporter.cpu_s(name) * 1e9 / static_cast<double>(kPairs);
+}
 
-  void ReportRuns(const std::vector<Run>& runs) override {
-    for (const Run& run : runs) {
-      if (run.error_occurred || run.run_type != Run::RT_Iteration || run.iterations == 0) continue;
-      const double seconds = run.cpu_accumulated_time / static_cast<double>(run.iterations);
-      ns_per_query_[run.run_name.function_name] = seconds * 1e9 / static_cast<double>(kPairs);
-    }
-    ConsoleReporter::ReportRuns(runs);
+/// ns per query and FCL / ours ratios, after the console table.
+void print_summary(const apfstar::bench::CpuTimeReporter& reporter) {
+  std::printf("\nns per query (CPU time, %zu pairs), ratio = FCL / ours (separated pairs):\n", kPairs);
+  for (const char* pair : {"CapsuleCuboid", "CapsuleCylinder", "CapsuleHalfSpace"}) {
+    const std::string base = std::string("BM_") + pair + "_";
+    const double ours = ns(reporter, base + "Ours");
+    if (!(ours > 0.0)) continue;
+    const double inter = ns(reporter, base + "OursIntersecting");
+    char inter_text[32] = "     -";  // (no intersecting set for the half-space)
+    if (inter > 0.0) std::snprintf(inter_text, sizeof inter_text, "%6.2f", inter);
+    std::printf("  %-17s ours %6.2f ns | intersecting %s ns | FCL %8.2f ns (%s) | ratio x%.1f\n", pair, ours,
+                inter_text, ns(reporter, base + "Fcl"),
+                std::string(pair) == "CapsuleHalfSpace" ? "collide" : "distance", ns(reporter, base + "Fcl") / ours);
   }
-
-  void print_summary() const {
-    std::printf("\nns per query (CPU time, %zu pairs), ratio = FCL / ours (separated pairs):\n", kPairs);
-    for (const char* pair : {"CapsuleCuboid", "CapsuleCylinder", "CapsuleHalfSpace"}) {
-      const std::string base = std::string("BM_") + pair + "_";
-      const double ours = get(base + "Ours");
-      if (!(ours > 0.0)) continue;
-      const double inter = get(base + "OursIntersecting");
-      char inter_text[32] = "     -";  // (no intersecting set for the half-space)
-      if (inter > 0.0) std::snprintf(inter_text, sizeof inter_text, "%6.2f", inter);
-      std::printf("  %-17s ours %6.2f ns | intersecting %s ns | FCL %8.2f ns (%s) | ratio x%.1f\n", pair, ours,
-                  inter_text, get(base + "Fcl"), std::string(pair) == "CapsuleHalfSpace" ? "collide" : "distance",
-                  get(base + "Fcl") / ours);
-    }
-  }
-
- private:
-  double get(const std::string& name) const {
-    const auto it = ns_per_query_.find(name);
-    return it == ns_per_query_.end() ? 0.0 : it->second;
-  }
-  std::map<std::string, double> ns_per_query_;
-};
+}
 
 }  // namespace
 
 int main(int argc, char** argv) {
   benchmark::Initialize(&argc, argv);
   if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
-  RatioReporter reporter;
+  apfstar::bench::CpuTimeReporter reporter;
   benchmark::RunSpecifiedBenchmarks(&reporter);
-  reporter.print_summary();
+  print_summary(reporter);
   benchmark::Shutdown();
   return 0;
 }

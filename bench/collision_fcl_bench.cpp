@@ -10,13 +10,12 @@
 #include <vector>
 
 #include "apfstar/collision/motion_check.hpp"
+#include "cpu_time_reporter.hpp"
 #include "fcl_shapes.hpp"
 
 namespace {
 
 using namespace apfstar;
-
-std::map<std::string, double> g_ns;
 
 struct Scene {
   std::vector<Sphere> spheres;
@@ -179,28 +178,20 @@ BENCHMARK(BM_PairLoop<PairLimit::kTightening>)->Args({32, 0})->Args({128, 0})->A
 BENCHMARK(BM_FkAndPlacement);
 BENCHMARK(BM_CertifiedSegment10DegOpenSpace);
 
-class RatioReporter : public benchmark::ConsoleReporter {
- public:
-  void ReportRuns(const std::vector<Run>& runs) override {
-    for (const Run& r : runs) g_ns[r.benchmark_name()] = r.GetAdjustedCPUTime();
-    ConsoleReporter::ReportRuns(runs);
-  }
-};
-
 }  // namespace
 
 int main(int argc, char** argv) {
   benchmark::Initialize(&argc, argv);
-  RatioReporter reporter;
+  apfstar::bench::CpuTimeReporter reporter;
   benchmark::RunSpecifiedBenchmarks(&reporter);
-  const double shared = g_ns["BM_FkAndPlacement"];
+  const double shared = 1e9 * reporter.cpu_s("BM_FkAndPlacement");
   std::printf(
       "\nfull check of one configuration (CPU ns): n, ours, FCL, FCL/ours, and the same ratio\n"
       "without the FK and placement both sides share (%.1f ns)\n",
       shared);
   for (int n : {2, 8, 32, 128}) {
-    const double ours = g_ns["BM_OurFullCheck/" + std::to_string(n)];
-    const double fcl = g_ns["BM_FclFullCheck/" + std::to_string(n)];
+    const double ours = 1e9 * reporter.cpu_s("BM_OurFullCheck/" + std::to_string(n));
+    const double fcl = 1e9 * reporter.cpu_s("BM_FclFullCheck/" + std::to_string(n));
     if (ours > 0) {
       std::printf("  %4d  %8.1f  %9.1f  %6.1fx", n, ours, fcl, fcl / ours);
       if (shared > 0 && ours > shared) std::printf("  %6.1fx", (fcl - shared) / (ours - shared));
@@ -215,8 +206,8 @@ int main(int argc, char** argv) {
       char wide_name[64], pairwise_name[64];
       std::snprintf(wide_name, sizeof wide_name, "BM_PairLoop<PairLimit::kFixed>/%d/%d", n, limit);
       std::snprintf(pairwise_name, sizeof pairwise_name, "BM_PairLoop<PairLimit::kTightening>/%d/%d", n, limit);
-      const double wide = g_ns[wide_name];
-      const double pairwise = g_ns[pairwise_name];
+      const double wide = 1e9 * reporter.cpu_s(wide_name);
+      const double pairwise = 1e9 * reporter.cpu_s(pairwise_name);
       if (wide > 0 && pairwise > 0) {
         std::printf("  %4d  %-16s  %8.1f  %8.1f  %5.2fx\n", n, limit ? "tightening" : "fixed 0.3 m", wide, pairwise,
                     pairwise / wide);

@@ -22,6 +22,7 @@
 #include <vector>
 
 #include "apfstar/geometry/distance.hpp"
+#include "cpu_time_reporter.hpp"
 #include "fcl_shapes.hpp"
 
 namespace {
@@ -208,50 +209,35 @@ BENCHMARK(BM_CapsuleCapsule_OursWithPoints)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_CapsuleCapsule_FclKernel)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_CapsuleCapsule_FclDistance)->Unit(benchmark::kMicrosecond);
 
-/// The console table, then ns per query and FCL / ours ratios.
-class RatioReporter : public benchmark::ConsoleReporter {
- public:
-  RatioReporter() : benchmark::ConsoleReporter(OO_Tabular) {}  // no colour codes in logs
+/// CPU ns per query of the benchmark `name` (each iteration runs kPairs queries).
+double ns(const apfstar::bench::CpuTimeReporter& reporter, const std::string& name) {
+  return reporter.cpu_s(name) * 1e9 / static_cast<double>(kPairs);
+}
 
-  void ReportRuns(const std::vector<Run>& runs) override {
-    for (const Run& run : runs) {
-      if (run.error_occurred || run.run_type != Run::RT_Iteration || run.iterations == 0) continue;
-      const double seconds = run.cpu_accumulated_time / static_cast<double>(run.iterations);
-      ns_per_query_[run.run_name.function_name] = seconds * 1e9 / static_cast<double>(kPairs);
-    }
-    ConsoleReporter::ReportRuns(runs);
+/// ns per query and FCL / ours ratios, after the console table.
+void print_summary(const apfstar::bench::CpuTimeReporter& reporter) {
+  std::printf("\nns per query (CPU time, %zu pairs), ratio = FCL / ours:\n", kPairs);
+  for (const char* pair : {"CapsuleSphere", "CapsuleCapsule"}) {
+    const std::string base = std::string("BM_") + pair + "_";
+    const double ours = ns(reporter, base + "Ours");
+    if (!(ours > 0.0)) continue;
+    std::printf(
+        "  %-15s ours %6.2f ns | ours+points %6.2f ns | FCL kernel %6.2f ns (x%.1f) | "
+        "fcl::distance %7.2f ns (x%.1f)\n",
+        pair, ours, ns(reporter, base + "OursWithPoints"), ns(reporter, base + "FclKernel"),
+        ns(reporter, base + "FclKernel") / ours, ns(reporter, base + "FclDistance"),
+        ns(reporter, base + "FclDistance") / ours);
   }
-
-  void print_summary() const {
-    std::printf("\nns per query (CPU time, %zu pairs), ratio = FCL / ours:\n", kPairs);
-    for (const char* pair : {"CapsuleSphere", "CapsuleCapsule"}) {
-      const std::string base = std::string("BM_") + pair + "_";
-      const double ours = get(base + "Ours");
-      if (!(ours > 0.0)) continue;
-      std::printf(
-          "  %-15s ours %6.2f ns | ours+points %6.2f ns | FCL kernel %6.2f ns (x%.1f) | "
-          "fcl::distance %7.2f ns (x%.1f)\n",
-          pair, ours, get(base + "OursWithPoints"), get(base + "FclKernel"), get(base + "FclKernel") / ours,
-          get(base + "FclDistance"), get(base + "FclDistance") / ours);
-    }
-  }
-
- private:
-  double get(const std::string& name) const {
-    const auto it = ns_per_query_.find(name);
-    return it == ns_per_query_.end() ? 0.0 : it->second;
-  }
-  std::map<std::string, double> ns_per_query_;
-};
+}
 
 }  // namespace
 
 int main(int argc, char** argv) {
   benchmark::Initialize(&argc, argv);
   if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
-  RatioReporter reporter;
+  apfstar::bench::CpuTimeReporter reporter;
   benchmark::RunSpecifiedBenchmarks(&reporter);
-  reporter.print_summary();
+  print_summary(reporter);
   benchmark::Shutdown();
   return 0;
 }

@@ -15,6 +15,7 @@
 
 #include "apfstar/geometry/cell_shapes.hpp"
 #include "geometry/geometry_random.hpp"
+#include "golden_section.hpp"
 
 namespace apfstar::test {
 
@@ -52,34 +53,11 @@ double reference_distance(const Capsule& c, const Sdf& sdf, double* t_out = null
   }
   double lo = std::max(best - 1, 0) / static_cast<double>(samples);
   double hi = std::min(best + 1, samples) / static_cast<double>(samples);
-  const double g = 0.5 * (std::sqrt(5.0) - 1.0);
-  double x1 = hi - g * (hi - lo);
-  double x2 = lo + g * (hi - lo);
-  double f1 = f(x1);
-  double f2 = f(x2);
-  for (int i = 0; i < 90; ++i) {
-    if (f1 <= f2) {
-      hi = x2;
-      x2 = x1;
-      f2 = f1;
-      x1 = hi - g * (hi - lo);
-      f1 = f(x1);
-    } else {
-      lo = x1;
-      x1 = x2;
-      f1 = f2;
-      x2 = lo + g * (hi - lo);
-      f2 = f(x2);
-    }
-  }
-  double t = 0.5 * (lo + hi);
-  double v = f(t);
-  for (const double cand : {x1, x2, static_cast<double>(best) / samples}) {
-    const double fc = f(cand);
-    if (fc < v) {
-      v = fc;
-      t = cand;
-    }
+  double t = 0.0;
+  double v = test::golden_section_min(f, lo, hi, 90, &t);
+  if (best_v < v) {
+    v = best_v;
+    t = static_cast<double>(best) / samples;
   }
   if (t_out) *t_out = t;
   return v - c.radius_m;

@@ -18,6 +18,7 @@
 #include <vector>
 
 #include "geometry/geometry_random.hpp"
+#include "golden_section.hpp"
 #include "test_support.hpp"
 
 namespace apfstar {
@@ -59,43 +60,7 @@ struct PairDistance {
 /// step; 64 steps give 4e-14) plus both ends; returns the smallest value evaluated.
 template <class F>
 double golden_min(const F& f, double* argmin = nullptr) {
-  const double g = 0.5 * (std::sqrt(5.0) - 1.0);
-  double lo = 0.0;
-  double hi = 1.0;
-  double best = f(0.0);
-  double best_x = 0.0;
-  auto note = [&](double x, double v) {
-    if (v < best) {
-      best = v;
-      best_x = x;
-    }
-  };
-  note(1.0, f(1.0));
-  double x1 = hi - g * (hi - lo);
-  double x2 = lo + g * (hi - lo);
-  double f1 = f(x1);
-  double f2 = f(x2);
-  note(x1, f1);
-  note(x2, f2);
-  for (int it = 0; it < 64; ++it) {
-    if (f1 <= f2) {
-      hi = x2;
-      x2 = x1;
-      f2 = f1;
-      x1 = hi - g * (hi - lo);
-      f1 = f(x1);
-      note(x1, f1);
-    } else {
-      lo = x1;
-      x1 = x2;
-      f1 = f2;
-      x2 = lo + g * (hi - lo);
-      f2 = f(x2);
-      note(x2, f2);
-    }
-  }
-  if (argmin != nullptr) *argmin = best_x;
-  return best;
+  return test::golden_section_min(f, 0.0, 1.0, 64, argmin);
 }
 
 /// Brute-force segment-segment distance: a 33 x 33 grid over (s, t) (an upper bound and a
