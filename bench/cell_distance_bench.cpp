@@ -204,24 +204,20 @@ BENCHMARK(BM_CapsuleCylinder_Fcl)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_CapsuleHalfSpace_Ours)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_CapsuleHalfSpace_Fcl)->Unit(benchmark::kMicrosecond);
 
-/// CPU ns per query of the benchmark `name` (each iteration runs kPairs queries).
-double ns(const apfstar::bench::CpuTimeReporter& reporter, const std::string& name) {
-  return reporter.cpu_s(name) * 1e9 / static_cast<double>(kPairs);
-}
-
 /// ns per query and FCL / ours ratios, after the console table.
 void print_summary(const apfstar::bench::CpuTimeReporter& reporter) {
   std::printf("\nns per query (CPU time, %zu pairs), ratio = FCL / ours (separated pairs):\n", kPairs);
   for (const char* pair : {"CapsuleCuboid", "CapsuleCylinder", "CapsuleHalfSpace"}) {
     const std::string base = std::string("BM_") + pair + "_";
-    const double ours = ns(reporter, base + "Ours");
+    const double ours = reporter.ns_per_query(base + "Ours", kPairs);
     if (!(ours > 0.0)) continue;
-    const double inter = ns(reporter, base + "OursIntersecting");
+    const double inter = reporter.ns_per_query(base + "OursIntersecting", kPairs);
     char inter_text[32] = "     -";  // (no intersecting set for the half-space)
     if (inter > 0.0) std::snprintf(inter_text, sizeof inter_text, "%6.2f", inter);
     std::printf("  %-17s ours %6.2f ns | intersecting %s ns | FCL %8.2f ns (%s) | ratio x%.1f\n", pair, ours,
-                inter_text, ns(reporter, base + "Fcl"),
-                std::string(pair) == "CapsuleHalfSpace" ? "collide" : "distance", ns(reporter, base + "Fcl") / ours);
+                inter_text, reporter.ns_per_query(base + "Fcl", kPairs),
+                std::string(pair) == "CapsuleHalfSpace" ? "collide" : "distance",
+                reporter.ns_per_query(base + "Fcl", kPairs) / ours);
   }
 }
 

@@ -4,6 +4,7 @@
 
 #include <benchmark/benchmark.h>
 
+#include <cstddef>
 #include <map>
 #include <string>
 #include <vector>
@@ -27,6 +28,10 @@ class CpuTimeReporter : public benchmark::ConsoleReporter {
   [[nodiscard]] double cpu_s(const std::string& name) const {
     const auto it = cpu_s_.find(name);
     return it == cpu_s_.end() ? 0.0 : it->second;
+  }
+  /// CPU ns per query of a benchmark whose every iteration runs `queries` queries.
+  [[nodiscard]] double ns_per_query(const std::string& name, std::size_t queries) const {
+    return cpu_s(name) * 1e9 / static_cast<double>(queries);
   }
 
  private:

@@ -209,24 +209,20 @@ BENCHMARK(BM_CapsuleCapsule_OursWithPoints)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_CapsuleCapsule_FclKernel)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_CapsuleCapsule_FclDistance)->Unit(benchmark::kMicrosecond);
 
-/// CPU ns per query of the benchmark `name` (each iteration runs kPairs queries).
-double ns(const apfstar::bench::CpuTimeReporter& reporter, const std::string& name) {
-  return reporter.cpu_s(name) * 1e9 / static_cast<double>(kPairs);
-}
-
 /// ns per query and FCL / ours ratios, after the console table.
 void print_summary(const apfstar::bench::CpuTimeReporter& reporter) {
   std::printf("\nns per query (CPU time, %zu pairs), ratio = FCL / ours:\n", kPairs);
   for (const char* pair : {"CapsuleSphere", "CapsuleCapsule"}) {
     const std::string base = std::string("BM_") + pair + "_";
-    const double ours = ns(reporter, base + "Ours");
+    const double ours = reporter.ns_per_query(base + "Ours", kPairs);
     if (!(ours > 0.0)) continue;
     std::printf(
         "  %-15s ours %6.2f ns | ours+points %6.2f ns | FCL kernel %6.2f ns (x%.1f) | "
         "fcl::distance %7.2f ns (x%.1f)\n",
-        pair, ours, ns(reporter, base + "OursWithPoints"), ns(reporter, base + "FclKernel"),
-        ns(reporter, base + "FclKernel") / ours, ns(reporter, base + "FclDistance"),
-        ns(reporter, base + "FclDistance") / ours);
+        pair, ours, reporter.ns_per_query(base + "OursWithPoints", kPairs),
+        reporter.ns_per_query(base + "FclKernel", kPairs), reporter.ns_per_query(base + "FclKernel", kPairs) / ours,
+        reporter.ns_per_query(base + "FclDistance", kPairs),
+        reporter.ns_per_query(base + "FclDistance", kPairs) / ours);
   }
 }
 
