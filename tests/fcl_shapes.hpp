@@ -4,6 +4,10 @@
 
 #include <fcl/fcl.h>
 
+#include <memory>
+#include <variant>
+
+#include "apfstar/geometry/obstacle.hpp"
 #include "apfstar/geometry/shapes.hpp"
 
 namespace apfstar::fcl_shapes {
@@ -31,6 +35,46 @@ inline fcl::Transform3d translation(const Vec3& p) {
   fcl::Transform3d tf = fcl::Transform3d::Identity();
   tf.translation() = p;
   return tf;
+}
+
+/// An obstacle of ours as an FCL geometry and its placement.
+struct FclObject {
+  std::shared_ptr<fcl::CollisionGeometryd> geometry;
+  fcl::Transform3d placement = fcl::Transform3d::Identity();
+};
+
+inline FclObject fcl_object(const ObstacleShape& shape) {
+  if (const auto* s = std::get_if<Sphere>(&shape))
+    return {std::make_shared<fcl::Sphered>(s->radius_m), translation(s->center_m)};
+  if (const auto* b = std::get_if<Cuboid>(&shape)) {
+    FclObject o{std::make_shared<fcl::Boxd>(2.0 * b->half_size_m), translation(b->center_m)};
+    o.placement.linear() = b->rotation;
+    return o;
+  }
+  if (const auto* c = std::get_if<Cylinder>(&shape)) {
+    return {std::make_shared<fcl::Cylinderd>(c->radius_m, (c->to_m - c->from_m).norm()),
+            capsule_transform({c->from_m, c->to_m, 0.0})};
+  }
+  if (const auto* k = std::get_if<Capsule>(&shape)) {
+    return {std::make_shared<fcl::Capsuled>(k->radius_m, (k->b_m - k->a_m).norm()), capsule_transform(*k)};
+  }
+  const auto& h = std::get<HalfSpace>(shape);
+  return {std::make_shared<fcl::Halfspaced>(h.normal, h.normal.dot(h.point_m)), fcl::Transform3d::Identity()};
+}
+
+/// A link capsule as an FCL object.
+inline FclObject fcl_object(const Capsule& c) {
+  return {std::make_shared<fcl::Capsuled>(c.radius_m, (c.b_m - c.a_m).norm()), capsule_transform(c)};
+}
+
+/// FCL's intersection verdict for two objects.
+inline bool fcl_collide(const FclObject& a, const FclObject& b) {
+  fcl::CollisionObjectd o1(a.geometry, a.placement);
+  fcl::CollisionObjectd o2(b.geometry, b.placement);
+  fcl::CollisionRequestd request;
+  fcl::CollisionResultd result;
+  fcl::collide(&o1, &o2, request, result);
+  return result.isCollision();
 }
 
 }  // namespace apfstar::fcl_shapes

@@ -22,8 +22,31 @@ CapsuleBounds bounds_of(const Capsule& c, double reach_m) {
 
 }  // namespace
 
-CollisionModel::CollisionModel(const Robot& robot, std::vector<Sphere> obstacles, std::optional<ToolCapsule> tool)
-    : robot_(robot), fk_(robot), obstacles_(std::move(obstacles)), obstacle_columns_(obstacles_) {
+CollisionModel::CollisionModel(const Robot& robot, const std::vector<Sphere>& obstacles,
+                               std::optional<ToolCapsule> tool)
+    : CollisionModel(robot, sphere_obstacles(obstacles), tool) {}
+
+CollisionModel::CollisionModel(const Robot& robot, std::vector<Obstacle> obstacles, std::optional<ToolCapsule> tool)
+    : robot_(robot), fk_(robot), obstacles_(std::move(obstacles)) {
+  // Spheres take the vectorized pair loop; the other shapes their exact kernels (cell_pairs).
+  for (std::size_t k = 0; k < obstacles_.size(); ++k) {
+    const int index = static_cast<int>(k);
+    const ObstacleShape& shape = obstacles_[k].shape;
+    const std::optional<Sphere> bound = enclosing_sphere(shape);
+    if (const auto* s = std::get_if<Sphere>(&shape)) {
+      spheres_.push_back(*s);
+      sphere_index_.push_back(index);
+    } else if (const auto* h = std::get_if<HalfSpace>(&shape)) {
+      planes_.push_back({index, *h});
+    } else if (const auto* b = std::get_if<Cuboid>(&shape)) {
+      cuboids_.push_back({index, *b, bound->center_m, bound->radius_m});
+    } else if (const auto* y = std::get_if<Cylinder>(&shape)) {
+      cylinders_.push_back({index, *y, bound->center_m, bound->radius_m});
+    } else if (const auto* c = std::get_if<Capsule>(&shape)) {
+      capsule_obstacles_.push_back({index, *c, bound->center_m, bound->radius_m});
+    }
+  }
+  obstacle_columns_ = SphereColumns(spheres_);
   for (const LinkCapsule& c : robot_.capsules) capsules_.push_back({c, true, {}});
   const int base = static_cast<int>(capsules_.size());
   capsules_.push_back({robot_.base_column, false, {}});
@@ -104,7 +127,7 @@ ClosestPair CollisionModel::closest(const LinkGeometry& g) const {
       });
   // The closest points of the winning pair only (the loop above compares values).
   if (best.kind == ClosestPair::Kind::kObstacle) {
-    const SurfaceDistance s = capsule_sphere_distance(g.capsules[best.capsule], obstacles_[best.other]);
+    const CellDistance s = obstacle_distance(g.capsules[best.capsule], best.other);
     best.on_capsule_m = s.on_first_m;
     best.on_other_m = s.on_second_m;
   } else if (best.kind == ClosestPair::Kind::kSelf) {
@@ -139,7 +162,8 @@ APFSTAR_CPU_CLONES [[gnu::flatten]] double CollisionModel::clearance_m(const Joi
 std::string CollisionModel::describe(const ClosestPair& pair) const {
   switch (pair.kind) {
     case ClosestPair::Kind::kObstacle:
-      return "link '" + capsules_[pair.capsule].link.name + "' and obstacle " + std::to_string(pair.other + 1);
+      return "link '" + capsules_[pair.capsule].link.name + "' and " +
+             obstacle_label(obstacles_[static_cast<std::size_t>(pair.other)], pair.other);
     case ClosestPair::Kind::kSelf:
       return "links '" + capsules_[pair.capsule].link.name + "' and '" + capsules_[pair.other].link.name + "'";
     case ClosestPair::Kind::kNone:

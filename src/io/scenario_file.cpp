@@ -23,6 +23,21 @@ constexpr std::size_t kMaxPointsPerObstacle = 100'000;
 /// How far from 1 a quaternion's length may be (rounding of printed values), else it is refused.
 constexpr double kQuaternionUnitTolerance = 1e-6;
 
+/// [w, x, y, z], of length 1 within kQuaternionUnitTolerance, normalised.
+Eigen::Quaterniond unit_quaternion(const Field& o) {
+  const auto q = o.vector<4>();
+  if (q.norm() < 1e-9) o.fail("the quaternion [w, x, y, z] has zero length");
+  // A quaternion far from unit length is a mistake (a typo, or an axis given as the
+  // quaternion), not something to normalise silently.
+  if (std::fabs(q.norm() - 1.0) > kQuaternionUnitTolerance) {
+    std::ostringstream m;
+    m.precision(9);
+    m << "the quaternion [w, x, y, z] has length " << q.norm() << ", not 1: give a unit quaternion (within 1e-6)";
+    o.fail(m.str());
+  }
+  return Eigen::Quaterniond(q[0], q[1], q[2], q[3]).normalized();
+}
+
 ConfigSpec config(const Field& f) {
   f.only_keys({"joints", "joints_deg", "position", "orientation"});
   ConfigSpec c;
@@ -37,26 +52,32 @@ ConfigSpec config(const Field& f) {
   } else {
     c.kind = ConfigSpec::Kind::kPosition;
     c.position_m = f["position"].point_m();
-    if (f.has("orientation")) {
-      const Field o = f["orientation"];
-      const auto q = o.vector<4>();
-      if (q.norm() < 1e-9) o.fail("the quaternion [w, x, y, z] has zero length");
-      // A quaternion far from unit length is a mistake (a typo, or an axis given as the
-      // quaternion), not something to normalise silently.
-      if (std::fabs(q.norm() - 1.0) > kQuaternionUnitTolerance) {
-        std::ostringstream m;
-        m.precision(9);
-        m << "the quaternion [w, x, y, z] has length " << q.norm() << ", not 1: give a unit quaternion (within 1e-6)";
-        o.fail(m.str());
-      }
-      c.orientation = Eigen::Quaterniond(q[0], q[1], q[2], q[3]).normalized();
-    }
+    if (f.has("orientation")) c.orientation = unit_quaternion(f["orientation"]);
   }
   return c;
 }
 
-Sphere obstacle(const Field& f) {
-  f.require_map();
+/// `{from, to, radius}` of a cylinder or capsule obstacle: a segment of non-zero length.
+Capsule segment_shape(const Field& f) {
+  f.only_keys({"from", "to", "radius"});
+  const Vec3 from = f["from"].point_m();
+  const Vec3 to = f["to"].point_m();
+  const double radius = f["radius"].positive_length_m();
+  if (!((to - from).norm() > 0.0)) f.fail("'from' and 'to' are the same point: the axis has zero length");
+  return {from, to, radius};
+}
+
+/// The shape of one obstacle entry; the paper's forms (a sphere, a box or points as their
+/// bounding spheres, Eq. 3) and the exact cell shapes.
+ObstacleShape obstacle_shape(const Field& f) {
+  static constexpr std::initializer_list<const char*> kForms = {"center",   "box",     "points", "cuboid",
+                                                                "cylinder", "capsule", "plane"};
+  f.only_keys({"center", "radius", "box", "points", "cuboid", "cylinder", "capsule", "plane", "name"});
+  int forms = 0;
+  for (const char* k : kForms) forms += int(f.has(k));
+  if (forms != 1 || (f.has("center") != f.has("radius"))) {
+    f.fail("give exactly one shape: {center, radius} (a sphere), box, points, cuboid, cylinder, capsule or plane");
+  }
   if (f.has("box")) {
     f.only_keys({"box", "name"});
     const Field b = f["box"];
@@ -85,8 +106,53 @@ Sphere obstacle(const Field& f) {
     if (!(s.radius_m > 0)) p.fail("the points are all the same: a sphere of radius 0");
     return s;
   }
+  if (f.has("cuboid")) {
+    f.only_keys({"cuboid", "name"});
+    const Field c = f["cuboid"];
+    c.only_keys({"center", "size", "orientation"});
+    const Vec3 center = c["center"].point_m();
+    const Field size = c["size"];
+    (void)size.numbers(3);
+    const Vec3 edges(size.at(0).positive_length_m(), size.at(1).positive_length_m(), size.at(2).positive_length_m());
+    const Eigen::Quaterniond q =
+        c.has("orientation") ? unit_quaternion(c["orientation"]) : Eigen::Quaterniond::Identity();
+    return Cuboid::from_quaternion(center, edges, q);
+  }
+  if (f.has("cylinder")) {
+    f.only_keys({"cylinder", "name"});
+    const Capsule s = segment_shape(f["cylinder"]);
+    return Cylinder{s.a_m, s.b_m, s.radius_m};
+  }
+  if (f.has("capsule")) {
+    f.only_keys({"capsule", "name"});
+    return segment_shape(f["capsule"]);
+  }
+  if (f.has("plane")) {
+    f.only_keys({"plane", "name"});
+    const Field p = f["plane"];
+    p.only_keys({"point", "normal"});
+    const Vec3 point = p["point"].point_m();
+    const Vec3 normal = p["normal"].vec3();
+    // Any direction will do (it is normalised); a zero one names none.
+    if (!(normal.norm() > 1e-12)) p["normal"].fail("the normal has zero length: it names no side of the plane");
+    return HalfSpace{point, normal.normalized()};
+  }
   f.only_keys({"center", "radius", "name"});
   return Sphere{f["center"].point_m(), f["radius"].positive_length_m()};
+}
+
+/// One obstacle entry; an error inside a named one says its name.
+Obstacle obstacle(const Field& f) {
+  f.require_map();
+  Obstacle o;
+  if (f.has("name")) o.name = f["name"].text();
+  try {
+    o.shape = obstacle_shape(f);
+  } catch (const InputError& e) {
+    if (o.name.empty()) throw;
+    throw InputError(std::string(e.what()) + " (obstacle '" + o.name + "')");
+  }
+  return o;
 }
 
 ToolCapsule tool(const Field& f) {
@@ -225,7 +291,7 @@ Robot robot_from_files(const std::string& path, const std::vector<SourceFile>* e
 
 Scenario parse_scenario(const std::string& text, const std::string& name, const std::vector<SourceFile>* embedded) {
   const Field root = io::parse_yaml_text(text, name);
-  root.only_keys({"robot", "start", "goal", "obstacles", "planner", "tool", "kind", "name", "description"});
+  root.only_keys({"robot", "start", "goal", "obstacles", "floor", "planner", "tool", "kind", "name", "description"});
   Scenario s;
   s.file = name;
   s.sources.push_back({name, text});
@@ -252,6 +318,21 @@ Scenario parse_scenario(const std::string& text, const std::string& name, const 
     for (std::size_t i = 0; i < n; ++i) {
       s.obstacles.push_back(obstacle(obs.at(i)));
       s.obstacle_where.push_back(obs.at(i).where());
+    }
+  }
+  if (root.has("floor")) {
+    // `floor: true` is the plane z = 0 of the robot's base frame; `floor: {z: H}` another height.
+    const Field f = root["floor"];
+    std::optional<double> z;
+    if (f.node().IsMap()) {
+      f.only_keys({"z"});
+      z = f["z"].length_m();
+    } else if (f.boolean()) {
+      z = 0.0;
+    }
+    if (z) {
+      s.obstacles.push_back({HalfSpace{Vec3(0, 0, *z), Vec3::UnitZ()}, "floor"});
+      s.obstacle_where.push_back(f.where());
     }
   }
   if (root.has("tool")) s.tool = tool(root["tool"]);

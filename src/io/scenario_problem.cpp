@@ -3,7 +3,6 @@
 #include <sstream>
 
 #include "apfstar/core/error.hpp"
-#include "apfstar/geometry/distance.hpp"
 #include "apfstar/kinematics/inverse.hpp"
 
 namespace apfstar {
@@ -64,16 +63,9 @@ Joints pick(const CollisionModel& model, const ConfigSpec& spec, const Joints& r
 
 Problem resolve_problem(const Scenario& scenario) {
   auto model = std::make_shared<CollisionModel>(scenario.robot, scenario.obstacles, scenario.tool);
-  // Obstacles through the fixed base column cannot be planned around: reject them up front.
-  const ModelCapsule& base = model->capsules()[scenario.robot.capsules.size()];
-  const Capsule column{base.link.start_m, base.link.end_m, base.link.radius_m};
-  for (std::size_t i = 0; i < scenario.obstacles.size(); ++i) {
-    const double d = capsule_sphere_distance_m(column, scenario.obstacles[i]);
-    if (d <= 0.0) {
-      throw InputError(scenario.obstacle_where[i] + ": the obstacle intersects the robot's base column (by " + fmt(-d) +
-                       " m)");
-    }
-  }
+  // An obstacle that meets the fixed base column is the robot's mounting (a pedestal, a table):
+  // no error. Every moving link is still checked against it like any other obstacle, so a link
+  // that could reach it, through the column's space or elsewhere, is a collision there.
   Problem p;
   p.settings = scenario.planner;
   p.start = pick(*model, scenario.start, Joints::Zero(), "start");

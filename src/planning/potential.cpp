@@ -38,13 +38,15 @@ void add_point_gradient(const ForwardKinematics& fk, const FrameSet& frames, int
 
 // ---- Classical field (Eqs. 7-14) ----------------------------------------------------------
 
-CartesianPotential::CartesianPotential(std::vector<Sphere> obstacles, const Vec3& target_m, const FieldSettings& params)
+CartesianPotential::CartesianPotential(std::vector<Obstacle> obstacles, const Vec3& target_m,
+                                       const FieldSettings& params)
     : obstacles_(std::move(obstacles)), target_m_(target_m), params_(params) {}
 
 double CartesianPotential::value(const Vec3& x) const {
   double u = 0.5 * params_.k_attractive * (x - target_m_).squaredNorm();  // Eq. (7)
-  for (const Sphere& s : obstacles_) {                                    // Eqs. (8)-(9)
-    const double d = (x - s.center_m).norm() - s.radius_m;
+  const Capsule point{x, x, 0.0};
+  for (const Obstacle& o : obstacles_) {  // Eqs. (8)-(9)
+    const double d = capsule_obstacle_distance(point, o.shape).distance_m;
     if (d <= params_.influence_m) u += repulsion(d, params_).value;
   }
   return u;
@@ -52,12 +54,13 @@ double CartesianPotential::value(const Vec3& x) const {
 
 Vec3 CartesianPotential::force(const Vec3& x) const {
   Vec3 f = params_.k_attractive * (target_m_ - x);  // Eq. (11), pointing at the target
-  for (const Sphere& s : obstacles_) {              // Eqs. (12)-(13)
-    const Vec3 r = x - s.center_m;
-    const double dist = r.norm();
-    const double d = dist - s.radius_m;
-    if (d > params_.influence_m || !(dist > 0.0)) continue;
-    f -= repulsion(d, params_).slope * (r / dist);  // k_r (1/d - 1/d_o) / d^2 * grad d
+  const Capsule point{x, x, 0.0};
+  for (const Obstacle& o : obstacles_) {  // Eqs. (12)-(13)
+    // For a sphere, d = |x - c| - r and grad d = (x - c) / |x - c|; for the other shapes the
+    // outward normal at the nearest surface point is grad d (cell_distance.hpp).
+    const CellDistance cd = capsule_obstacle_distance(point, o.shape);
+    if (cd.distance_m > params_.influence_m) continue;
+    f -= repulsion(cd.distance_m, params_).slope * cd.normal;  // k_r (1/d - 1/d_o) / d^2 * grad d
   }
   return f;  // Eq. (14)
 }
@@ -107,17 +110,28 @@ double JointPotential::evaluate(const Joints& q, Joints* gradient) const {
     if constexpr (kWithGradient) {
       const bool obstacle = pair.kind == ClosestPair::Kind::kObstacle;
       const Capsule& c1 = g.capsules[pair.capsule];
-      const SurfaceDistance sd = obstacle ? capsule_sphere_distance(c1, model_->obstacles()[pair.other])
-                                          : capsule_capsule_distance(c1, g.capsules[pair.other]);
-      const Vec3 w = sd.on_first_m - sd.on_second_m;
-      const double wn = w.norm();
-      if (!(wn > 0.0)) return;
-      const Vec3 unit = w / wn;
+      // The distance's gradient in the capsule's axis point: the obstacle's outward normal there
+      // (the direction that moves the link out; cell_distance.hpp), or across two capsules.
+      Vec3 on_first, on_second, unit;
+      if (obstacle) {
+        const CellDistance cd = model_->obstacle_distance(c1, pair.other);
+        on_first = cd.on_first_m;
+        on_second = cd.on_second_m;
+        unit = cd.normal;
+      } else {
+        const SurfaceDistance sd = capsule_capsule_distance(c1, g.capsules[pair.other]);
+        const Vec3 w = sd.on_first_m - sd.on_second_m;
+        const double wn = w.norm();
+        if (!(wn > 0.0)) return;
+        on_first = sd.on_first_m;
+        on_second = sd.on_second_m;
+        unit = w / wn;
+      }
       const ModelCapsule& m1 = caps[pair.capsule];
       if (m1.moving)
-        add_point_gradient(model_->kinematics(), frames, m1.link.frame, sd.on_first_m, unit, r.slope, pair_grad);
+        add_point_gradient(model_->kinematics(), frames, m1.link.frame, on_first, unit, r.slope, pair_grad);
       if (!obstacle && caps[pair.other].moving) {
-        add_point_gradient(model_->kinematics(), frames, caps[pair.other].link.frame, sd.on_second_m, unit, -r.slope,
+        add_point_gradient(model_->kinematics(), frames, caps[pair.other].link.frame, on_second, unit, -r.slope,
                            pair_grad);
       }
     }

@@ -93,7 +93,10 @@ std::string render_path_projections_svg(const Scenario& scenario, const std::vec
   const ForwardKinematics fk(scenario.robot);
   Figure fig;
   fig.title = title;  // render_projections_svg escapes
-  for (const Sphere& s : scenario.obstacles) fig.spheres.push_back({s, kObstacleColor});
+  // The static figure draws the sphere obstacles; the viewer page draws every shape.
+  for (const Obstacle& o : scenario.obstacles) {
+    if (const auto* s = std::get_if<Sphere>(&o.shape)) fig.spheres.push_back({*s, kObstacleColor});
+  }
   for (std::size_t i = 0; i < paths.size(); ++i) {
     const ViewPath& p = paths[i];
     const std::string color = color_of(p, i);

@@ -71,7 +71,7 @@ json vec_json(const Eigen::Ref<const Eigen::VectorXd>& v) {
 
 /// Every capsule of the collision model (links, base column, tool) and the DH constants that
 /// the page's forward kinematics uses: the very numbers of ForwardKinematics.
-json robot_json(const Robot& robot, const std::optional<ToolCapsule>& tool, const std::vector<Sphere>& obstacles) {
+json robot_json(const Robot& robot, const std::optional<ToolCapsule>& tool, const std::vector<Obstacle>& obstacles) {
   // The page's kinematics is DH (viewer/src/kinematics.js).
   if (robot.chain) {
     throw InputError("robot '" + robot.name + "': the viewer draws DH robots only, not URDF joint-origin chains");
@@ -119,8 +119,10 @@ json robot_json(const Robot& robot, const std::optional<ToolCapsule>& tool, cons
   const Vec3 center = fk.frames(Joints::Zero())[1].origin_m;
   const double arm = reach + extra + thickest;
   double scene = arm;
-  for (const Sphere& s : obstacles) {
-    const double far = (s.center_m - center).norm() + s.radius_m;
+  for (const Obstacle& o : obstacles) {
+    const std::optional<Sphere> s = enclosing_sphere(o.shape);  // a plane does not widen the scene
+    if (!s) continue;
+    const double far = (s->center_m - center).norm() + s->radius_m;
     if (far < 3.0 * arm) scene = std::max(scene, far);
   }
   r["scene_center_m"] = vec_json(center);
@@ -128,15 +130,51 @@ json robot_json(const Robot& robot, const std::optional<ToolCapsule>& tool, cons
   return r;
 }
 
-json obstacles_json(const std::vector<Sphere>& obstacles) {
+/// The sphere obstacles as [x, y, z, r] runs (the page's sphere instancing).
+json obstacles_json(const std::vector<Obstacle>& obstacles) {
   json o = json::array();
-  for (const Sphere& s : obstacles) {
-    o.push_back(s.center_m.x());
-    o.push_back(s.center_m.y());
-    o.push_back(s.center_m.z());
-    o.push_back(s.radius_m);
+  for (const Obstacle& ob : obstacles) {
+    const auto* s = std::get_if<Sphere>(&ob.shape);
+    if (!s) continue;
+    o.push_back(s->center_m.x());
+    o.push_back(s->center_m.y());
+    o.push_back(s->center_m.z());
+    o.push_back(s->radius_m);
   }
   return o;
+}
+
+/// Every obstacle with its exact shape and name, in the scenario's order (docs/file-formats.md,
+/// "The viewer page's data").
+json shapes_json(const std::vector<Obstacle>& obstacles) {
+  json out = json::array();
+  for (const Obstacle& ob : obstacles) {
+    json j;
+    j["kind"] = shape_kind(ob.shape);
+    j["name"] = ob.name;
+    if (const auto* s = std::get_if<Sphere>(&ob.shape)) {
+      j["center"] = vec_json(s->center_m);
+      j["radius"] = s->radius_m;
+    } else if (const auto* b = std::get_if<Cuboid>(&ob.shape)) {
+      const Eigen::Quaterniond q(b->rotation);
+      j["center"] = vec_json(b->center_m);
+      j["size"] = vec_json(2.0 * b->half_size_m);
+      j["orientation"] = {q.w(), q.x(), q.y(), q.z()};
+    } else if (const auto* c = std::get_if<Cylinder>(&ob.shape)) {
+      j["from"] = vec_json(c->from_m);
+      j["to"] = vec_json(c->to_m);
+      j["radius"] = c->radius_m;
+    } else if (const auto* k = std::get_if<Capsule>(&ob.shape)) {
+      j["from"] = vec_json(k->a_m);
+      j["to"] = vec_json(k->b_m);
+      j["radius"] = k->radius_m;
+    } else if (const auto* h = std::get_if<HalfSpace>(&ob.shape)) {
+      j["point"] = vec_json(h->point_m);
+      j["normal"] = vec_json(h->normal);
+    }
+    out.push_back(std::move(j));
+  }
+  return out;
 }
 
 /// Standard base64 of bytes.
@@ -288,6 +326,7 @@ std::string render_view_html(const Scenario& scenario, const std::vector<ViewPat
   data["scenario"] = scenario.file;
   data["robot"] = robot_json(scenario.robot, scenario.tool, scenario.obstacles);
   data["obstacles"] = obstacles_json(scenario.obstacles);
+  data["shapes"] = shapes_json(scenario.obstacles);
   data["influence_m"] = scenario.planner.field.influence_m;
 
   // Start and goal: from the first path where it says, else the scenario resolved as plan does.
@@ -366,6 +405,7 @@ std::string render_workspace_html(const Robot& robot, std::span<const Vec3> poin
   data["scenario"] = "";
   data["robot"] = robot_json(robot, std::nullopt, {});
   data["obstacles"] = json::array();
+  data["shapes"] = json::array();
   data["influence_m"] = PlannerSettings{}.field.influence_m;
   data["start"] = json();
   data["goal"] = json();

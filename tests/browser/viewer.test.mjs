@@ -161,6 +161,24 @@ test('a scenario whose goal is in collision is still shown, with the reason', as
   await page.close();
 });
 
+test('a cell of exact shapes is drawn shape by shape, each with its name for the hover label', async () => {
+  const cell = join(env.source, 'scenarios/cell-example.yaml');
+  const outCell = join(out, 'cell');
+  run(env.binary, ['plan', cell, '--out', outCell]);
+  const { page, errors } = await openPage(browser, join(outCell, 'view.html'));
+  const s = await page.evaluate(() => ({ ...window.apfstarScene, shapes: { ...window.apfstarScene.shapes },
+    shapeLabels: [...window.apfstarScene.shapeLabels] }));
+  assert.deepEqual(errors, []);
+  // scenarios/cell-example.yaml: three cuboids, two cylinders, a capsule, a plane and the floor.
+  assert.deepEqual(s.shapes, { sphere: 0, cuboid: 3, cylinder: 2, capsule: 1, plane: 2 });
+  assert.equal(s.obstacles, 8);
+  assert.ok(s.shapeLabels.includes('table top (cuboid)'), s.shapeLabels.join(' | '));
+  assert.ok(s.shapeLabels.includes('floor (plane)'), s.shapeLabels.join(' | '));
+  assert.equal(s.paths.length, 1);
+  assert.equal(s.paths[0].success, true);
+  await page.close();
+});
+
 test("the workspace page shows the sampled point cloud (Fig. 6)", async () => {
   const { page, errors } = await openPage(browser, pages.workspace);
   const s = await page.evaluate(() => ({ ...window.apfstarScene }));

@@ -49,6 +49,30 @@ TEST(CliPlan, ExperimentTwoWritesACertifiedReportAndPath) {
   }
 }
 
+/// The worked cell of exact shapes (a floor, a table whose top would be refused as a bounding
+/// sphere, fences, a pillar): ours and OMPL's planner reach the goal, and `check` agrees.
+TEST(CliPlan, TheExampleCellPlansWithACertifiedPathThatCheckConfirms) {
+  const std::string cell = test::source_path("scenarios/cell-example.yaml");
+  for (const std::string planner : {"apf-astar", "rrt-connect"}) {
+    const std::string dir = test::temp_dir("plan_cell_" + planner);
+    const auto r = run_apfstar("plan " + cell + " --planner " + planner + " --out " + dir);
+    ASSERT_EQ(r.status, 0) << planner << r.out << r.err;
+    const auto report = nlohmann::json::parse(test::slurp(dir + "/report.json"));
+    EXPECT_TRUE(report["success"].get<bool>());
+    EXPECT_LT(report["target_error_m"].get<double>(), 1e-9);
+    const auto c = run_apfstar("check " + cell + " --json --path " + dir + "/path.csv");
+    ASSERT_EQ(c.status, 0) << c.err;
+    const auto j = nlohmann::json::parse(c.out);
+    EXPECT_TRUE(j["collision_free"].get<bool>());
+    EXPECT_GT(j["min_clearance_m"].get<double>(), 0.0);
+  }
+  // The table top alone, as the paper would bound it (a box, Eq. 3), takes the robot's place.
+  const std::string dir = test::temp_dir("plan_cell_box");
+  std::ofstream(dir + "/s.yaml") << "start: {position: [0.40, 0.30, 0.36]}\ngoal: {position: [0.40, -0.30, 0.36]}\n"
+                                    "obstacles:\n  - {box: {min: [0.30, -0.45, 0.18], max: [0.60, 0.45, 0.20]}}\n";
+  EXPECT_EQ(run_apfstar("plan " + dir + "/s.yaml --out " + dir + "/out").status, 2);
+}
+
 TEST(CliPlan, ExperimentTwoReportsTheShortenedPathAndTheRawOne) {
   const std::string dir = test::temp_dir("plan_exp2_short");
   const auto r = run_apfstar("plan " + kExp2 + " --no-view --out " + dir);

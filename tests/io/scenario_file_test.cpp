@@ -38,10 +38,10 @@ TEST(ScenarioFile, ReadsTheInterfaceExample) {
       "  max_iterations: 500\n",
       "s.yaml");
   ASSERT_EQ(s.obstacles.size(), 2u);
-  EXPECT_EQ(s.obstacles[0].radius_m, 0.10);
+  EXPECT_EQ(std::get<Sphere>(s.obstacles[0].shape).radius_m, 0.10);
   // Box bounded by its sphere: centre = box centre, radius = half the diagonal (not Eq. 3's typo).
-  EXPECT_LT((s.obstacles[1].center_m - Vec3(0.4, -0.2, 0.25)).norm(), 1e-15);
-  EXPECT_NEAR(s.obstacles[1].radius_m, 0.5 * std::sqrt(0.04 + 0.04 + 0.01), 1e-15);
+  EXPECT_LT((std::get<Sphere>(s.obstacles[1].shape).center_m - Vec3(0.4, -0.2, 0.25)).norm(), 1e-15);
+  EXPECT_NEAR(std::get<Sphere>(s.obstacles[1].shape).radius_m, 0.5 * std::sqrt(0.04 + 0.04 + 0.01), 1e-15);
   EXPECT_EQ(s.goal.kind, ConfigSpec::Kind::kPosition);
   EXPECT_EQ(s.planner.budget.max_iterations, 500);
   EXPECT_EQ(s.planner.name, "apf-astar");
@@ -52,8 +52,8 @@ TEST(ScenarioFile, PointSetIsBoundedByItsMinimalSphere) {
   const Scenario s = parse_scenario_text(
       kStartGoal + "obstacles:\n  - {points: [[0.5, 0, 0.5], [0.7, 0, 0.5], [0.6, 0.01, 0.5]]}\n", "s.yaml");
   ASSERT_EQ(s.obstacles.size(), 1u);
-  EXPECT_NEAR(s.obstacles[0].radius_m, 0.1, 1e-12);
-  EXPECT_LT((s.obstacles[0].center_m - Vec3(0.6, 0, 0.5)).norm(), 1e-12);
+  EXPECT_NEAR(std::get<Sphere>(s.obstacles[0].shape).radius_m, 0.1, 1e-12);
+  EXPECT_LT((std::get<Sphere>(s.obstacles[0].shape).center_m - Vec3(0.6, 0, 0.5)).norm(), 1e-12);
 }
 
 TEST(ScenarioFile, EveryBadInputHasOneMessageNamingTheKeyAndLine) {
@@ -70,7 +70,7 @@ TEST(ScenarioFile, EveryBadInputHasOneMessageNamingTheKeyAndLine) {
             std::string::npos);
   EXPECT_EQ(error_of(kStartGoal + "obstacle: []\n"),
             "s.yaml: obstacle (line 3): unknown key 'obstacle' (allowed: robot, start, goal, "
-            "obstacles, planner, tool, kind, name, description)");
+            "obstacles, floor, planner, tool, kind, name, description)");
   EXPECT_EQ(error_of("start: {joints_deg: [0, 0, 0, 0, 0]}\ngoal: {joints: [0, 0, 0, 0, 0, 0]}\n"),
             "s.yaml: start.joints_deg (line 1): expected 6 numbers, got 5");
   EXPECT_EQ(
@@ -89,9 +89,9 @@ TEST(ScenarioFile, EveryBadInputHasOneMessageNamingTheKeyAndLine) {
   EXPECT_NE(error_of("{").find("s.yaml: not valid YAML or JSON"), std::string::npos);
 }
 
-TEST(ScenarioFile, ResolvingRejectsObstaclesThroughTheBaseAndConfigurationsInCollision) {
-  EXPECT_EQ(error_of(kStartGoal + "obstacles:\n  - {center: [0.05, 0, 0.1], radius: 0.05}\n", true),
-            "s.yaml: obstacles[0] (line 4): the obstacle intersects the robot's base column (by 0.09 m)");
+TEST(ScenarioFile, ResolvingAcceptsTheMountingAndRejectsConfigurationsInCollision) {
+  // An obstacle inside the base column is the robot's mounting since #16 (E-PRB-03 retired).
+  EXPECT_EQ(error_of(kStartGoal + "obstacles:\n  - {center: [0.05, 0, 0.1], radius: 0.05}\n", true), "(no error)");
   // A sphere on the flange at home: the start collides.
   const std::string start_hit =
       error_of(kStartGoal + "obstacles:\n  - {center: [0.374, 0, 0.63], radius: 0.02}\n", true);
@@ -237,6 +237,69 @@ TEST(ScenarioFile, TheSourcesAloneGiveTheSameScenarioAfterTheFilesAreGone) {
   EXPECT_NE(test::error_of([&] {
               (void)parse_scenario_sources(scenario_only);
             }).find("not among the report's embedded files"),
+            std::string::npos);
+}
+
+}  // namespace
+}  // namespace apfstar
+
+namespace apfstar {
+namespace {
+
+TEST(ScenarioFile, CellShapesAreReadExactlyWithTheirNames) {
+  const Scenario s =
+      parse_scenario_text(kStartGoal +
+                              "floor: true\n"
+                              "obstacles:\n"
+                              "  - {name: table, cuboid: {center: [0.45, 0, 0.19], size: [0.3, 0.9, 0.02], "
+                              "orientation: [0.7071067811865476, "
+                              "0, 0, 0.7071067811865476]}}\n"
+                              "  - {cylinder: {from: [0.3, 0.4, 0], to: [0.3, 0.4, 0.18], radius: 0.02}}\n"
+                              "  - {name: bar, capsule: {from: [0.3, -0.4, 0.6], to: [0.5, -0.4, 0.6], radius: 0.02}}\n"
+                              "  - {name: wall, plane: {point: [0, -0.6, 0], normal: [0, 2, 0]}}\n",
+                          "s.yaml");
+  ASSERT_EQ(s.obstacles.size(), 5u);  // the floor comes last
+  const auto& box = std::get<Cuboid>(s.obstacles[0].shape);
+  EXPECT_EQ(s.obstacles[0].name, "table");
+  EXPECT_EQ(box.center_m, Vec3(0.45, 0, 0.19));
+  EXPECT_LT((box.half_size_m - Vec3(0.15, 0.45, 0.01)).norm(), 1e-15);
+  // 90 degrees about z: the box's x axis is the world's y.
+  EXPECT_LT((box.rotation.col(0) - Vec3::UnitY()).norm(), 1e-12);
+  const auto& cyl = std::get<Cylinder>(s.obstacles[1].shape);
+  EXPECT_EQ(s.obstacles[1].name, "");
+  EXPECT_EQ(cyl.to_m, Vec3(0.3, 0.4, 0.18));
+  EXPECT_EQ(cyl.radius_m, 0.02);
+  EXPECT_EQ(std::get<Capsule>(s.obstacles[2].shape).b_m, Vec3(0.5, -0.4, 0.6));
+  const auto& wall = std::get<HalfSpace>(s.obstacles[3].shape);
+  EXPECT_EQ(wall.normal, Vec3::UnitY());  // normalised
+  EXPECT_EQ(s.obstacles[4].name, "floor");
+  EXPECT_EQ(std::get<HalfSpace>(s.obstacles[4].shape).normal, Vec3::UnitZ());
+  EXPECT_EQ(std::get<HalfSpace>(s.obstacles[4].shape).point_m, Vec3::Zero());
+  EXPECT_EQ(s.obstacle_where.size(), 5u);
+  // floor: {z: H} and floor: false
+  const Scenario low = parse_scenario_text(kStartGoal + "floor: {z: -0.1}\n", "s.yaml");
+  EXPECT_EQ(std::get<HalfSpace>(low.obstacles.at(0).shape).point_m.z(), -0.1);
+  EXPECT_TRUE(parse_scenario_text(kStartGoal + "floor: false\n", "s.yaml").obstacles.empty());
+}
+
+TEST(ScenarioFile, BadCellShapesNameTheObstacleAndTheKey) {
+  EXPECT_EQ(error_of(kStartGoal + "obstacles:\n  - {cuboid: {center: [0, 0, 0], size: [0.1, -1, 0.1]}}\n"),
+            "s.yaml: obstacles[0].cuboid.size[1] (line 4): must be greater than 0, got -1");
+  EXPECT_EQ(error_of(kStartGoal + "obstacles:\n  - {name: t, cuboid: {center: [0, 0, 0], size: [1, 1, 1], "
+                                  "orientation: [1, 1, 0, 0]}}\n"),
+            "s.yaml: obstacles[0].cuboid.orientation (line 4): the quaternion [w, x, y, z] has length 1.41421356, not "
+            "1: give a unit quaternion (within 1e-6) (obstacle 't')");
+  EXPECT_EQ(error_of(kStartGoal + "obstacles:\n  - {capsule: {from: [0, 0, 0], to: [0, 0, 0], radius: 0.1}}\n"),
+            "s.yaml: obstacles[0].capsule (line 4): 'from' and 'to' are the same point: the axis has zero length");
+  EXPECT_EQ(error_of(kStartGoal + "obstacles:\n  - {cylinder: {from: [0, 0, 0], to: [0, 0, 1], radius: 0}}\n"),
+            "s.yaml: obstacles[0].cylinder.radius (line 4): must be greater than 0, got 0");
+  EXPECT_EQ(error_of(kStartGoal + "obstacles:\n  - {plane: {point: [0, 0, 0], normal: [0, 0, 0]}}\n"),
+            "s.yaml: obstacles[0].plane.normal (line 4): the normal has zero length: it names no side of the plane");
+  EXPECT_EQ(error_of(kStartGoal + "obstacles:\n  - {name: x}\n"),
+            "s.yaml: obstacles[0] (line 4): give exactly one shape: {center, radius} (a sphere), box, points, cuboid, "
+            "cylinder, capsule or plane (obstacle 'x')");
+  EXPECT_NE(error_of(kStartGoal + "obstacles:\n  - {cuboid: {center: [0, 0, 0], size: [1, 1, 1], spin: 1}}\n")
+                .find("unknown key 'spin'"),
             std::string::npos);
 }
 

@@ -226,7 +226,7 @@ TEST(AStarPlanner, EndsAtTheGoalConfigurationWithACertifiedPath) {
   const SmallScene sc = small_scene(deg(0, 0, 0, 0, 30, 0), deg(30, 20, 0, 0, 30, 0));
   PlannerSettings s;
   s.name = "astar";
-  Problem p = test::make_problem(sc.from, sc.to, sc.model->obstacles(), s);
+  Problem p = apfstar::make_problem(sc.model, sc.from, sc.to, s);
   const PlanResult r = plan(p);
   EXPECT_EQ(r.status, PlanStatus::kReached) << r.message;
   EXPECT_EQ(r.path.front(), p.start);

@@ -87,6 +87,76 @@ TEST(JointPotential, GradientMatchesCentralFiniteDifferencesNearObstacles) {
   EXPECT_GT(active, cases * 9 / 10);  // the scenes really exercise the repulsive gradient
 }
 
+/// Like near_scene, with a cuboid, a cylinder, a capsule or a half-space in place of each sphere
+/// (the repulsion's gradient through the cell kernels' closest points and normals).
+NearScene near_cell_scene(std::mt19937_64& rng, double lo, double hi) {
+  const Robot robot = irb120();
+  const CollisionModel bare(robot, {});
+  for (;;) {
+    const Joints q = test::random_joints(robot, rng);
+    const Joints goal = test::random_joints(robot, rng);
+    if (!(bare.clearance_m(q) > lo)) continue;
+    LinkGeometry g;
+    bare.geometry(q, g);
+    std::vector<Obstacle> cell;
+    const int n = std::uniform_int_distribution<int>(1, 4)(rng);
+    for (int k = 0; k < n; ++k) {
+      const Capsule& c = g.capsules[std::uniform_int_distribution<int>(0, 2)(rng)];
+      const Vec3 p = c.a_m + test::uniform(rng, 0.0, 1.0) * (c.b_m - c.a_m);
+      Vec3 dir(test::uniform(rng, -1, 1), test::uniform(rng, -1, 1), test::uniform(rng, -1, 1));
+      dir.normalize();
+      const double gap = c.radius_m + test::uniform(rng, lo, hi);
+      const double h = test::uniform(rng, 0.03, 0.15);
+      switch (k % 4) {
+        case 0:  // a box whose nearest face faces the link
+          cell.push_back({Cuboid::from_quaternion(p + dir * (gap + h), Vec3(2 * h, 2 * h, 2 * h),
+                                                  Eigen::Quaterniond::FromTwoVectors(Vec3::UnitX(), dir)),
+                          ""});
+          break;
+        case 1: {  // a cylinder across dir
+          const Vec3 across = dir.cross(Vec3::UnitZ()).normalized();
+          const Vec3 centre = p + dir * (gap + h);
+          cell.push_back({Cylinder{centre - 0.2 * across, centre + 0.2 * across, h}, ""});
+          break;
+        }
+        case 2: {
+          const Vec3 across = dir.cross(Vec3::UnitY()).normalized();
+          const Vec3 centre = p + dir * (gap + h);
+          cell.push_back({Capsule{centre - 0.1 * across, centre + 0.1 * across, h}, ""});
+          break;
+        }
+        default:
+          cell.push_back({HalfSpace{p + dir * gap, -dir}, ""});
+          break;
+      }
+    }
+    auto model = std::make_shared<CollisionModel>(robot, cell);
+    if (!(model->clearance_m(q) > lo * 0.5)) continue;
+    return {model, q, goal};
+  }
+}
+
+TEST(JointPotential, GradientMatchesCentralFiniteDifferencesNearCellShapes) {
+  std::mt19937_64 rng(20261221);
+  const int cases = test::scaled(400);
+  int active = 0;
+  for (int k = 0; k < cases; ++k) {
+    const NearScene s = near_cell_scene(rng, 0.01, 0.14);
+    FieldSettings p;
+    const Vec3 target = s.model->kinematics().flange_position(s.goal);
+    const JointPotential u(*s.model, s.goal, target, p);
+    Joints g;
+    const double value = u.value_and_gradient(s.q, g);
+    const Joints fd = finite_difference(u, s.q);
+    EXPECT_LT((fd - g).norm() / std::max(g.norm(), 1e-9), 1e-5)
+        << "case " << k << "\n analytic " << g.transpose() << "\n numeric  " << fd.transpose();
+    FieldSettings a = p;
+    a.k_repulsive = 0.0;
+    if (value > JointPotential(*s.model, s.goal, target, a).value(s.q) * (1 + 1e-9)) ++active;
+  }
+  EXPECT_GT(active, cases * 9 / 10);
+}
+
 TEST(JointPotential, GradientMatchesFiniteDifferencesForOtherSafeDistancePowers) {
   std::mt19937_64 rng(7);
   for (const double n : {0.0, 1.0, 3.0}) {
@@ -206,7 +276,7 @@ TEST(CartesianPotential, ForceIsMinusTheGradientOfEqs7To9) {
       const double r = test::uniform(rng, 0.05, 0.15);
       spheres.push_back({x + dir * (r + test::uniform(rng, 0.01, 0.2)), r});
     }
-    const CartesianPotential u(spheres, target, p);
+    const CartesianPotential u(sphere_obstacles(spheres), target, p);
     const Vec3 f = u.force(x);
     Vec3 fd;
     for (int i = 0; i < 3; ++i) {
@@ -231,7 +301,7 @@ TEST(CartesianPotential, JacobianTransposeForceIsMinusTheJointGradientOfTheCarte
     Vec3 dir(test::uniform(rng, -1, 1), test::uniform(rng, -1, 1), test::uniform(rng, -1, 1));
     dir.normalize();
     const std::vector<Sphere> spheres = {{x + dir * (0.1 + test::uniform(rng, 0.01, 0.14)), 0.1}};
-    const CartesianPotential u(spheres, fk.flange_position(test::random_joints(robot, rng)), p);
+    const CartesianPotential u(sphere_obstacles(spheres), fk.flange_position(test::random_joints(robot, rng)), p);
     const Joints tau = classical_joint_force(fk, u, q);
     Joints fd;
     for (int i = 0; i < kDof; ++i) {
@@ -248,7 +318,7 @@ TEST(CartesianPotential, RepulsionUsesTheSurfaceDistance) {
   FieldSettings p;
   const Sphere s{Vec3(0, 0, 0), 0.1};
   const Vec3 target(10, 0, 0);
-  const CartesianPotential u({s}, target, p);
+  const CartesianPotential u(sphere_obstacles({s}), target, p);
   const CartesianPotential attract({}, target, p);
   for (const double d : {0.02, 0.1, 0.15, 0.2}) {
     const Vec3 x(0.1 + d, 0, 0);

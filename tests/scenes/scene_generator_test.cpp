@@ -67,8 +67,8 @@ TEST_P(EveryKind, FilesReadBackToTheSameProblem) {
       EXPECT_EQ(sc.kind, to_string(GetParam()));
       ASSERT_EQ(sc.obstacles.size(), s.obstacles.size());
       for (std::size_t k = 0; k < s.obstacles.size(); ++k) {
-        EXPECT_EQ(sc.obstacles[k].center_m, s.obstacles[k].center_m);
-        EXPECT_EQ(sc.obstacles[k].radius_m, s.obstacles[k].radius_m);
+        EXPECT_EQ(std::get<Sphere>(sc.obstacles[k].shape).center_m, s.obstacles[k].center_m);
+        EXPECT_EQ(std::get<Sphere>(sc.obstacles[k].shape).radius_m, s.obstacles[k].radius_m);
       }
       const Problem p = resolve_problem(sc);
       EXPECT_EQ(p.start, s.start);

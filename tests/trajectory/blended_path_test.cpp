@@ -143,10 +143,10 @@ TEST(CertifyPiece, NeverCertifiesAnArcThatDenseSamplingFindsColliding) {
       // A sphere on a link at one point of the arc: the arc collides, whatever its chords do.
       c.model->geometry(arc.position(arc.length * test::uniform_in(rng, 0.05, 0.95)), g);
       const Capsule& cap = g.capsules[std::uniform_int_distribution<std::size_t>(0, 2)(rng)];
-      std::vector<Sphere> spheres = c.model->obstacles();
-      spheres.push_back(
-          {cap.a_m + test::uniform_in(rng, 0, 1) * (cap.b_m - cap.a_m), test::uniform_in(rng, 0.002, 0.03)});
-      const CollisionModel blocked(c.model->robot(), spheres);
+      std::vector<Obstacle> cell = c.model->obstacles();
+      cell.emplace_back().shape.emplace<Sphere>(
+          Sphere{cap.a_m + test::uniform_in(rng, 0, 1) * (cap.b_m - cap.a_m), test::uniform_in(rng, 0.002, 0.03)});
+      const CollisionModel blocked(c.model->robot(), cell);
       EXPECT_FALSE(certify_piece(blocked, arc)) << i << " " << k;
       ++rejected;
     }

@@ -82,7 +82,7 @@ TEST(ViewPage, EmbedsEveryWaypointExactlyAndTheRobotsDhConstants) {
   EXPECT_EQ(d["paths"][0]["color"], view_palette()[0]);
   EXPECT_EQ(d["paths"][1]["color"], "#123456");
   ASSERT_EQ(d["obstacles"].size(), 4 * s.obstacles.size());
-  EXPECT_EQ(d["obstacles"][3].get<double>(), s.obstacles[0].radius_m);
+  EXPECT_EQ(d["obstacles"][3].get<double>(), std::get<Sphere>(s.obstacles[0].shape).radius_m);
   const ForwardKinematics fk(s.robot);
   for (int j = 0; j < kDof; ++j) {
     const json& row = d["robot"]["joints"][j];

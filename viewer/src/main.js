@@ -5,7 +5,7 @@
 // The parts: data.js (the data), stage.js (renderer, camera, floor), world.js (what the scene
 // holds: robot_figure.js, path_track.js, point_cloud.js), panel.js (legend, joint table,
 // toggles), playback.js and keys.js (the controls), render_loop.js (drawing), scene_summary.js
-// (window.apfstarScene).
+// (window.apfstarScene), hover_label.js (obstacle names under the pointer).
 import { showMessage } from './dom.js';
 import { loadSceneData } from './data.js';
 import { createRenderer, createStage } from './stage.js';
@@ -16,6 +16,7 @@ import { createPlayer } from './playback.js';
 import { bindKeys } from './keys.js';
 import { createRenderLoop } from './render_loop.js';
 import { publishScene, publishFailure } from './scene_summary.js';
+import { bindHoverLabels } from './hover_label.js';
 
 function main() {
   const ctx = loadSceneData();
@@ -35,6 +36,7 @@ function main() {
   const table = buildPanel(ctx, world, loop.refresh);
   const player = createPlayer(ctx, world.tracks, table, loop.refresh);
   bindKeys(player, stage, loop.refresh);
+  bindHoverLabels(stage, world.shapes.group);
   loop.start(player);
   publishScene(ctx, stage, world, player, loop);
 }

@@ -20,7 +20,7 @@ export function appendSubtitle(text) {
   $('subtitle').textContent = [$('subtitle').textContent, text].filter(Boolean).join(' — ');
 }
 
-function buildLegend({ data, influence }, { obstacleMesh, tracks, cloud }, refresh) {
+function buildLegend({ data, influence }, { obstacleMesh, shapes, tracks, cloud }, refresh) {
   const legend = $('legend');
   tracks.forEach((t, i) => {
     const row = el('label', { class: 'item', 'data-path': String(i) });
@@ -46,7 +46,8 @@ function buildLegend({ data, influence }, { obstacleMesh, tracks, cloud }, refre
     row.append(el('span', { class: cls, style: `background:${color}` }), el('span', { class: 'name' }, text));
     legend.appendChild(row);
   };
-  if (obstacleMesh) staticItem(OBSTACLE, `obstacles (${obstacleMesh.count})`, 'swatch round');
+  const obstacleCount = (obstacleMesh ? obstacleMesh.count : 0) + shapes.group.children.length;
+  if (obstacleCount > 0) staticItem(OBSTACLE, `obstacles (${obstacleCount})`, 'swatch round');
   if (data.start) staticItem(START, 'start', 'swatch round');
   if (data.goal || data.goal_position) staticItem(GOAL, 'goal', 'swatch round');
   if (tracks.length > 0) {
@@ -101,7 +102,7 @@ function buildJointTable(robot, tracks, influence) {
   };
 }
 
-function bindToggles({ data }, { obstacleMesh, ghosts, tracks }, refresh) {
+function bindToggles({ data }, { obstacleMesh, shapes, ghosts, tracks }, refresh) {
   const toggle = (id, fn) => $(id).addEventListener('change', (e) => {
     fn(e.target.checked);
     refresh();
@@ -111,6 +112,7 @@ function bindToggles({ data }, { obstacleMesh, ghosts, tracks }, refresh) {
   toggle('show-ghosts', (v) => (ghosts.visible = v));
   toggle('show-obstacles', (v) => {
     if (obstacleMesh) obstacleMesh.visible = v;
+    shapes.group.visible = v;
   });
   if (data.mode === 'workspace') {
     $('player').hidden = true;

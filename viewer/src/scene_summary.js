@@ -9,7 +9,7 @@ export function publishFailure(error) {
 }
 
 /** The page is ready: ctx from loadSceneData(), and the parts main() built. */
-export function publishScene({ data, robot }, stage, { obstacleMesh, tracks, cloud }, player, loop) {
+export function publishScene({ data, robot }, stage, { obstacleMesh, shapes, tracks, cloud }, player, loop) {
   const { state } = player;
   const kinematics = (q) => {
     const f = dhFrames(robot, q);
@@ -26,7 +26,9 @@ export function publishScene({ data, robot }, stage, { obstacleMesh, tracks, clo
     mode: data.mode,
     robot: robot.name,
     capsules: robot.capsules.length,
-    obstacles: obstacleMesh ? obstacleMesh.count : 0,
+    obstacles: (obstacleMesh ? obstacleMesh.count : 0) + shapes.group.children.length,
+    shapes: Object.freeze({ ...shapes.counts, sphere: obstacleMesh ? obstacleMesh.count : 0 }),
+    shapeLabels: Object.freeze(shapes.group.children.map((m) => m.userData.label)),
     start: !!data.start,
     goal: !!(data.goal || data.goal_position),
     points: cloud ? cloud.geometry.attributes.position.count : 0,

@@ -28,6 +28,60 @@ function addObstacles(scene, obstacles) {
   return mesh;
 }
 
+/** A mesh with `geometry` placed so that its local y axis runs from `from` to `to` (three.js's
+ * cylinders and capsules stand on y). */
+function alongSegment(geometry, material, from, to) {
+  const a = new THREE.Vector3(...from);
+  const b = new THREE.Vector3(...to);
+  const mesh = new THREE.Mesh(geometry, material);
+  mesh.position.copy(a).add(b).multiplyScalar(0.5);
+  mesh.quaternion.setFromUnitVectors(new THREE.Vector3(0, 1, 0), b.clone().sub(a).normalize());
+  return mesh;
+}
+
+/** The side of the square drawn for a plane (m): a half-space has no edge, the cell does. */
+const PLANE_SIDE_M = 2.4;
+
+/**
+ * The exact cell shapes (data.shapes, docs/viewer.md): cuboids, cylinders, capsules and planes,
+ * one mesh each, named for the hover label; spheres stay in the instanced mesh above. Returns
+ * the group and the count of each kind drawn.
+ */
+function addShapes(scene, shapes) {
+  const group = new THREE.Group();
+  const counts = { sphere: 0, cuboid: 0, cylinder: 0, capsule: 0, plane: 0 };
+  const material = () => new THREE.MeshLambertMaterial({
+    color: OBSTACLE, transparent: true, opacity: 0.5, depthWrite: false, side: THREE.DoubleSide,
+  });
+  for (const s of shapes) {
+    let mesh = null;
+    if (s.kind === 'cuboid') {
+      mesh = new THREE.Mesh(new THREE.BoxGeometry(...s.size), material());
+      mesh.position.set(...s.center);
+      const [w, x, y, z] = s.orientation;
+      mesh.quaternion.set(x, y, z, w);
+    } else if (s.kind === 'cylinder') {
+      const length = new THREE.Vector3(...s.to).distanceTo(new THREE.Vector3(...s.from));
+      mesh = alongSegment(new THREE.CylinderGeometry(s.radius, s.radius, length, 40), material(), s.from, s.to);
+    } else if (s.kind === 'capsule') {
+      const length = new THREE.Vector3(...s.to).distanceTo(new THREE.Vector3(...s.from));
+      mesh = alongSegment(new THREE.CapsuleGeometry(s.radius, length, 8, 32), material(), s.from, s.to);
+    } else if (s.kind === 'plane') {
+      mesh = new THREE.Mesh(new THREE.PlaneGeometry(PLANE_SIDE_M, PLANE_SIDE_M), material());
+      mesh.material.opacity = 0.25;
+      mesh.position.set(...s.point);
+      mesh.quaternion.setFromUnitVectors(new THREE.Vector3(0, 0, 1), new THREE.Vector3(...s.normal));
+    }
+    if (s.kind in counts) counts[s.kind] += 1;
+    if (!mesh) continue;
+    mesh.userData.label = s.name ? `${s.name} (${s.kind})` : s.kind;
+    mesh.renderOrder = 2;
+    group.add(mesh);
+  }
+  scene.add(group);
+  return { group, counts };
+}
+
 /** Start and goal: faint ghost robots and markers at their flange positions; the ghosts' group. */
 function addEndpoints(scene, { data, robot, obstacles, influence }) {
   const ghosts = new THREE.Group();
@@ -62,13 +116,14 @@ function addHomeRobot(scene, { robot, obstacles, influence }) {
 }
 
 /**
- * Fills the scene from the page's data (loadSceneData()): { obstacleMesh, ghosts, tracks,
- * cloud }, what the panel, the playback and window.apfstarScene refer to.
+ * Fills the scene from the page's data (loadSceneData()): { obstacleMesh, shapes, ghosts,
+ * tracks, cloud }, what the panel, the playback and window.apfstarScene refer to.
  */
 export function buildWorld(scene, ctx) {
   const { data } = ctx;
   addBaseColumn(scene, ctx.robot);
   const obstacleMesh = addObstacles(scene, ctx.obstacles);
+  const shapes = addShapes(scene, data.shapes || []);
   const ghosts = addEndpoints(scene, ctx);
   const tracks = addTracks(scene, ctx.robot, data.paths || []);
   // Nothing to show in motion: a robot at home.
@@ -78,5 +133,5 @@ export function buildWorld(scene, ctx) {
     cloud = addPointCloud(scene, data.points);
     addHomeRobot(scene, ctx);
   }
-  return { obstacleMesh, ghosts, tracks, cloud };
+  return { obstacleMesh, shapes, ghosts, tracks, cloud };
 }

@@ -1,16 +1,20 @@
-// The collision model of the paper's Eqs. (3)-(6): obstacles as spheres, links as capsules.
-// The one place that turns a configuration into link geometry for distance queries.
+// The collision model of the paper's Eqs. (3)-(6), links as capsules, and the obstacles of a
+// robot cell with their exact shapes (geometry/obstacle.hpp): the paper's spheres, cuboids,
+// cylinders, capsules and half-spaces. The one place that turns a configuration into link
+// geometry for distance queries.
 #pragma once
 
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <initializer_list>
 #include <limits>
 #include <optional>
 #include <string>
 #include <vector>
 
 #include "apfstar/geometry/distance.hpp"
+#include "apfstar/geometry/obstacle.hpp"
 #include "apfstar/geometry/shapes.hpp"
 #include "apfstar/kinematics/forward.hpp"
 
@@ -54,7 +58,8 @@ struct ClosestPair {
   int other = -1;                                               ///< obstacle index (kObstacle) or capsule index (kSelf)
   double distance_m = std::numeric_limits<double>::infinity();  ///< signed surface distance
   Vec3 on_capsule_m = Vec3::Zero();                             ///< closest point of the capsule's axis
-  Vec3 on_other_m = Vec3::Zero();                               ///< sphere centre or the other capsule's axis point
+  /// The obstacle's surface point nearest to on_capsule_m, or the other capsule's axis point.
+  Vec3 on_other_m = Vec3::Zero();
 };
 
 /// How a caller's limit in CollisionModel::for_each_pair behaves, which decides how the loop runs
@@ -82,12 +87,24 @@ struct ModelCapsule {
 
 class CollisionModel {
  public:
-  /// Robot capsules + its base column + the optional tool, and the obstacle spheres.
-  CollisionModel(const Robot& robot, std::vector<Sphere> obstacles, std::optional<ToolCapsule> tool = std::nullopt);
+  /// Robot capsules + its base column + the optional tool, and the obstacles.
+  CollisionModel(const Robot& robot, std::vector<Obstacle> obstacles, std::optional<ToolCapsule> tool = std::nullopt);
+  /// The same with spheres only (the paper's obstacles), unnamed.
+  CollisionModel(const Robot& robot, const std::vector<Sphere>& obstacles,
+                 std::optional<ToolCapsule> tool = std::nullopt);
+  /// Spheres written in place; also what `{}` (no obstacles) picks.
+  CollisionModel(const Robot& robot, std::initializer_list<Sphere> obstacles,
+                 std::optional<ToolCapsule> tool = std::nullopt)
+      : CollisionModel(robot, std::vector<Sphere>(obstacles), tool) {}
 
   [[nodiscard]] const Robot& robot() const { return robot_; }
   [[nodiscard]] const ForwardKinematics& kinematics() const { return fk_; }
-  [[nodiscard]] const std::vector<Sphere>& obstacles() const { return obstacles_; }
+  /// Every obstacle, in the scenario's order: PairIndex::other and ClosestPair::other index it.
+  [[nodiscard]] const std::vector<Obstacle>& obstacles() const { return obstacles_; }
+  /// The exact distance, closest points and normal from a placed capsule to obstacle `index`.
+  [[nodiscard]] CellDistance obstacle_distance(const Capsule& c, int index) const {
+    return capsule_obstacle_distance(c, obstacles_[static_cast<std::size_t>(index)].shape);
+  }
   [[nodiscard]] const std::vector<ModelCapsule>& capsules() const { return capsules_; }
   /// Moving capsules checked against obstacles (Eq. 5).
   [[nodiscard]] const std::vector<int>& obstacle_capsules() const { return obstacle_capsules_; }
@@ -132,7 +149,7 @@ class CollisionModel {
   /// never takes it.
   static constexpr std::size_t kWideFrom = 16;
 
-  /// "link 'forearm' and obstacle 2" / "links 'upper_arm' and 'wrist'".
+  /// "link 'forearm' and obstacle 2 ('table')" / "links 'upper_arm' and 'wrist'".
   [[nodiscard]] std::string describe(const ClosestPair& pair) const;
 
  private:
@@ -140,11 +157,38 @@ class CollisionModel {
   /// distances to a chunk of spheres from one vectorized call, then the same per-pair test.
   template <class Limit, class Visit>
   void wide_obstacle_pairs(const LinkGeometry& g, Limit& limit, Visit& visit) const;
+  /// The link-obstacle pairs of the shapes other than spheres: a bounding-sphere test, then the
+  /// exact kernel; half-spaces directly (their distance costs two dot products).
+  template <class Limit, class Visit>
+  void cell_pairs(const LinkGeometry& g, Limit& limit, Visit& visit) const;
+
+  /// A bounded obstacle other than a sphere, with the sphere that encloses it: one list per
+  /// shape, so that the pair loop calls each kernel directly.
+  template <class Shape>
+  struct Bounded {
+    int index;  ///< into obstacles_
+    Shape shape;
+    Vec3 centre_m;
+    double reach_m;
+  };
+  struct PlaneEntry {
+    int index;
+    HalfSpace plane;
+  };
+  template <class Shape, class Limit, class Visit, class Kernel>
+  void bounded_pairs(int capsule, const LinkGeometry& g, const std::vector<Bounded<Shape>>& list, Limit& limit,
+                     Visit& visit, Kernel&& kernel) const;
 
   Robot robot_;
   ForwardKinematics fk_;
-  std::vector<Sphere> obstacles_;
-  SphereColumns obstacle_columns_;  ///< the same spheres as columns, for the vectorized pair loop
+  std::vector<Obstacle> obstacles_;
+  std::vector<Sphere> spheres_;     ///< the sphere obstacles, in order
+  std::vector<int> sphere_index_;   ///< spheres_[k] is obstacles_[sphere_index_[k]]
+  SphereColumns obstacle_columns_;  ///< spheres_ as columns, for the vectorized pair loop
+  std::vector<Bounded<Cuboid>> cuboids_;
+  std::vector<Bounded<Cylinder>> cylinders_;
+  std::vector<Bounded<Capsule>> capsule_obstacles_;
+  std::vector<PlaneEntry> planes_;
   std::vector<ModelCapsule> capsules_;
   std::vector<int> obstacle_capsules_;
   std::vector<std::array<int, 2>> self_pairs_;
@@ -174,7 +218,7 @@ void CollisionModel::wide_obstacle_pairs(const LinkGeometry& g, Limit& limit, Vi
       capsule_sphere_axis2_m2(axis, s, first, count, axis2_m2);
       for (std::size_t k = 0; k < count; ++k) {
         const std::size_t o = first + k;
-        const PairIndex pair{ClosestPair::Kind::kObstacle, i, static_cast<int>(o), -1};
+        const PairIndex pair{ClosestPair::Kind::kObstacle, i, sphere_index_[o], -1};
         if (detail::beyond_limit(axis2_m2[k], c.radius_m + s.radius_m[o], limit(pair))) continue;
         visit(pair, std::sqrt(axis2_m2[k]) - c.radius_m - s.radius_m[o]);
       }
@@ -191,15 +235,15 @@ void CollisionModel::for_each_pair(const LinkGeometry& g, Limit&& limit, Visit&&
     if (detail::beyond_limit(centres2, g.bounds[i].reach_m + g.bounds[j].reach_m, limit(pair))) continue;
     visit(pair, capsule_capsule_distance_m(g.capsules[i], g.capsules[j]));
   }
-  if (kLimit == PairLimit::kFixed && obstacles_.size() >= kWideFrom) {
+  if (kLimit == PairLimit::kFixed && spheres_.size() >= kWideFrom) {
     wide_obstacle_pairs(g, limit, visit);
   } else {
     for (const int i : obstacle_capsules_) {
       const Capsule& c = g.capsules[i];
       const CapsuleBounds& b = g.bounds[i];
-      for (std::size_t o = 0; o < obstacles_.size(); ++o) {
-        const Sphere& s = obstacles_[o];
-        const PairIndex pair{ClosestPair::Kind::kObstacle, i, static_cast<int>(o), -1};
+      for (std::size_t o = 0; o < spheres_.size(); ++o) {
+        const Sphere& s = spheres_[o];
+        const PairIndex pair{ClosestPair::Kind::kObstacle, i, sphere_index_[o], -1};
         const double lim = limit(pair);
         if (detail::beyond_limit((b.centre_m - s.center_m).squaredNorm(), b.reach_m + s.radius_m, lim)) continue;
         // capsule_sphere_distance_m with the capsule's axis precomputed: the same value.
@@ -210,6 +254,37 @@ void CollisionModel::for_each_pair(const LinkGeometry& g, Limit&& limit, Visit&&
         visit(pair, std::sqrt(axis2) - c.radius_m - s.radius_m);
       }
     }
+  }
+  if (!planes_.empty() || !cuboids_.empty() || !cylinders_.empty() || !capsule_obstacles_.empty()) {
+    cell_pairs(g, limit, visit);
+  }
+}
+
+template <class Shape, class Limit, class Visit, class Kernel>
+void CollisionModel::bounded_pairs(int capsule, const LinkGeometry& g, const std::vector<Bounded<Shape>>& list,
+                                   Limit& limit, Visit& visit, Kernel&& kernel) const {
+  const Capsule& c = g.capsules[capsule];
+  const CapsuleBounds& b = g.bounds[capsule];
+  for (const Bounded<Shape>& e : list) {
+    const PairIndex pair{ClosestPair::Kind::kObstacle, capsule, e.index, -1};
+    if (detail::beyond_limit((b.centre_m - e.centre_m).squaredNorm(), b.reach_m + e.reach_m, limit(pair))) continue;
+    visit(pair, kernel(c, e.shape).distance_m);
+  }
+}
+
+template <class Limit, class Visit>
+void CollisionModel::cell_pairs(const LinkGeometry& g, Limit& limit, Visit& visit) const {
+  for (const int i : obstacle_capsules_) {
+    const Capsule& c = g.capsules[i];
+    for (const PlaneEntry& p : planes_) {
+      const PairIndex pair{ClosestPair::Kind::kObstacle, i, p.index, -1};
+      const double sa = (c.a_m - p.plane.point_m).dot(p.plane.normal);
+      const double sb = (c.b_m - p.plane.point_m).dot(p.plane.normal);
+      visit(pair, std::min(sa, sb) - c.radius_m);  // capsule_half_space_distance's value
+    }
+    bounded_pairs(i, g, cuboids_, limit, visit, capsule_cuboid_distance);
+    bounded_pairs(i, g, cylinders_, limit, visit, capsule_cylinder_distance);
+    bounded_pairs(i, g, capsule_obstacles_, limit, visit, capsule_capsule_cell_distance);
   }
 }
 

@@ -35,7 +35,9 @@ struct Scenario {
   Robot robot;
   ConfigSpec start;
   ConfigSpec goal;
-  std::vector<Sphere> obstacles;  ///< boxes and point sets already bounded (Eq. 3, Welzl)
+  /// In the file's order, then the floor when `floor` turns it on. The paper's boxes and point
+  /// sets are already their bounding spheres (Eq. 3, Welzl).
+  std::vector<Obstacle> obstacles;
   std::vector<std::string> obstacle_where;
   std::optional<ToolCapsule> tool;
   PlannerSettings planner;

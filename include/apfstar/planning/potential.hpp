@@ -45,7 +45,7 @@ inline constexpr double kMinRepulsionDistance_m = 1e-9;
 class CartesianPotential {
  public:
   /// Keeps its own copy of the obstacles.
-  CartesianPotential(std::vector<Sphere> obstacles, const Vec3& target_m, const FieldSettings& params);
+  CartesianPotential(std::vector<Obstacle> obstacles, const Vec3& target_m, const FieldSettings& params);
 
   /// U(X) of Eq. (10).
   [[nodiscard]] double value(const Vec3& x_m) const;
@@ -53,7 +53,7 @@ class CartesianPotential {
   [[nodiscard]] Vec3 force(const Vec3& x_m) const;
 
  private:
-  std::vector<Sphere> obstacles_;
+  std::vector<Obstacle> obstacles_;
   Vec3 target_m_;
   FieldSettings params_;
 };

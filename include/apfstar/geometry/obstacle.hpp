@@ -1,0 +1,47 @@
+// One obstacle of a robot cell: an exact shape and an optional name. The sphere is the paper's
+// (Eq. 3: a box or a point set given in a scenario becomes its bounding sphere there); cuboids,
+// cylinders, capsules and half-spaces are the cell shapes of cell_shapes.hpp. Metres.
+#pragma once
+
+#include <optional>
+#include <string>
+#include <variant>
+#include <vector>
+
+#include "apfstar/geometry/cell_distance.hpp"
+#include "apfstar/geometry/cell_shapes.hpp"
+#include "apfstar/geometry/shapes.hpp"
+
+namespace apfstar {
+
+/// The shapes an obstacle can have. The order is the scenario file's and the viewer's.
+using ObstacleShape = std::variant<Sphere, Cuboid, Cylinder, Capsule, HalfSpace>;
+
+struct Obstacle {
+  ObstacleShape shape;
+  std::string name;  ///< empty when the scenario gives none
+};
+
+/// Spheres as unnamed obstacles (the paper's scenes).
+[[nodiscard]] std::vector<Obstacle> sphere_obstacles(const std::vector<Sphere>& spheres);
+
+/// "sphere", "cuboid", "cylinder", "capsule" or "plane": the scenario file's key.
+[[nodiscard]] const char* shape_kind(const ObstacleShape& shape) noexcept;
+
+/// "obstacle 3" or "obstacle 3 ('table')", the index counted from 1 as in every message.
+[[nodiscard]] std::string obstacle_label(const Obstacle& obstacle, int index);
+
+/// The smallest sphere this module knows around the shape (exact for spheres, capsules, cuboids
+/// and cylinders), or none for an unbounded half-space.
+[[nodiscard]] std::optional<Sphere> enclosing_sphere(const ObstacleShape& shape) noexcept;
+
+/// Capsule to obstacle in cell_distance.hpp's convention (the signed distance, the capsule's
+/// axis point, the obstacle's surface point nearest to it, the outward normal there), for every
+/// shape: the one entry the collision model's closest points and the fields' gradients use.
+[[nodiscard]] CellDistance capsule_obstacle_distance(const Capsule& c, const ObstacleShape& shape) noexcept;
+
+/// Capsule to sphere in that convention: capsule_sphere_distance, with the sphere's surface point
+/// and the normal (across the axis when the axis passes through the centre).
+[[nodiscard]] CellDistance capsule_sphere_cell_distance(const Capsule& c, const Sphere& s) noexcept;
+
+}  // namespace apfstar

@@ -1,0 +1,78 @@
+#include "apfstar/geometry/obstacle.hpp"
+
+#include <cmath>
+
+#include "apfstar/geometry/distance.hpp"
+
+namespace apfstar {
+namespace {
+template <class... F>
+struct Overloaded : F... {
+  using F::operator()...;
+};
+template <class... F>
+Overloaded(F...) -> Overloaded<F...>;
+}  // namespace
+
+std::vector<Obstacle> sphere_obstacles(const std::vector<Sphere>& spheres) {
+  std::vector<Obstacle> out;
+  out.reserve(spheres.size());
+  // Built in place: g++ 12 reports a false -Wmaybe-uninitialized when a temporary Obstacle's
+  // variant is moved into the vector.
+  for (const Sphere& s : spheres) out.emplace_back().shape.emplace<Sphere>(s);
+  return out;
+}
+
+const char* shape_kind(const ObstacleShape& shape) noexcept {
+  static constexpr const char* kNames[] = {"sphere", "cuboid", "cylinder", "capsule", "plane"};
+  return kNames[shape.index()];
+}
+
+std::string obstacle_label(const Obstacle& obstacle, int index) {
+  std::string s = "obstacle " + std::to_string(index + 1);
+  if (!obstacle.name.empty()) s += " ('" + obstacle.name + "')";
+  return s;
+}
+
+std::optional<Sphere> enclosing_sphere(const ObstacleShape& shape) noexcept {
+  return std::visit(Overloaded{
+                        [](const Sphere& s) -> std::optional<Sphere> { return s; },
+                        [](const Cuboid& b) -> std::optional<Sphere> {
+                          return Sphere{b.center_m, b.half_size_m.norm()};
+                        },
+                        [](const Cylinder& c) -> std::optional<Sphere> {
+                          const double half = 0.5 * (c.to_m - c.from_m).norm();
+                          return Sphere{0.5 * (c.from_m + c.to_m), std::hypot(half, c.radius_m)};
+                        },
+                        [](const Capsule& c) -> std::optional<Sphere> {
+                          return Sphere{0.5 * (c.a_m + c.b_m), 0.5 * (c.b_m - c.a_m).norm() + c.radius_m};
+                        },
+                        [](const HalfSpace&) -> std::optional<Sphere> { return std::nullopt; },
+                    },
+                    shape);
+}
+
+CellDistance capsule_sphere_cell_distance(const Capsule& c, const Sphere& s) noexcept {
+  const Vec3 axis = c.b_m - c.a_m;
+  const double t = detail::closest_parameter(c.a_m, axis, axis.squaredNorm(), s.center_m);
+  const Vec3 on_axis = c.a_m + t * axis;
+  const Vec3 w = on_axis - s.center_m;
+  const double centre_m = w.norm();
+  const Vec3 normal = centre_m > 0.0             ? Vec3(w / centre_m)
+                      : axis.squaredNorm() > 0.0 ? detail::any_perpendicular(axis.normalized())
+                                                 : Vec3::UnitX();
+  return {centre_m - s.radius_m - c.radius_m, on_axis, s.center_m + s.radius_m * normal, normal};
+}
+
+CellDistance capsule_obstacle_distance(const Capsule& c, const ObstacleShape& shape) noexcept {
+  return std::visit(Overloaded{
+                        [&](const Sphere& s) { return capsule_sphere_cell_distance(c, s); },
+                        [&](const Cuboid& b) { return capsule_cuboid_distance(c, b); },
+                        [&](const Cylinder& y) { return capsule_cylinder_distance(c, y); },
+                        [&](const Capsule& o) { return capsule_capsule_cell_distance(c, o); },
+                        [&](const HalfSpace& h) { return capsule_half_space_distance(c, h); },
+                    },
+                    shape);
+}
+
+}  // namespace apfstar
