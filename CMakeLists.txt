@@ -24,6 +24,7 @@ find_package(ompl REQUIRED)  # the baselines (src/baselines/)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(URDFDOM REQUIRED IMPORTED_TARGET urdfdom)
 pkg_check_modules(TINYXML REQUIRED IMPORTED_TARGET tinyxml)  # urdfdom's XML reader, used directly too
+find_package(assimp REQUIRED)  # mesh files (src/io/mesh_file.cpp): STL, OBJ, PLY
 
 # Warnings are errors, for our own targets only.
 set(APFSTAR_WARNINGS -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion -Werror)
@@ -93,7 +94,7 @@ apfstar_layer(registry DIRS registry PUBLIC apfstar_core PRIVATE apfstar_ompl)
 apfstar_layer(pipeline DIRS pipeline PUBLIC apfstar_core PRIVATE apfstar_registry)
 apfstar_layer(scenes DIRS scenes PUBLIC apfstar_core)
 apfstar_layer(io DIRS io PUBLIC apfstar_core apfstar_pipeline nlohmann_json::nlohmann_json
-              PRIVATE apfstar_registry yaml-cpp PkgConfig::URDFDOM PkgConfig::TINYXML)
+              PRIVATE apfstar_registry yaml-cpp PkgConfig::URDFDOM PkgConfig::TINYXML assimp::assimp)
 # The browser viewer's page (viewer/CMakeLists.txt), compiled into apfstar::viewer as bytes.
 add_subdirectory(viewer)
 apfstar_layer(viewer DIRS viewer PUBLIC apfstar_io PRIVATE apfstar_viewer_page)

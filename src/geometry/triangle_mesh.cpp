@@ -94,10 +94,22 @@ Candidate segment_triangle(const Vec3& p, const Vec3& d, bool point, const Vec3&
   return best;
 }
 
-/// Squared gap between two axis-aligned boxes (0 when they overlap): a lower bound on the
-/// squared distance of anything in one to anything in the other.
-double box_gap2(const Vec3& lo1, const Vec3& hi1, const Vec3& lo2, const Vec3& hi2) noexcept {
-  return (lo2 - hi1).cwiseMax(lo1 - hi2).cwiseMax(0.0).squaredNorm();
+/// A lower bound on the squared distance from the segment a + t d (its box [seg_lo, seg_hi]) to
+/// anything in the box [lo, hi]: the larger of the gap between the two boxes and the gap along
+/// the axis n from x, the segment's point nearest the box's centre c, to c. Every segment point y
+/// has (y - x) . n <= 0 (x is a projection onto a convex set), every box point is at least
+/// |c - x| - sum |n_i| h_i beyond x along n: a separating axis. The box gap alone is 0 for every
+/// box a long diagonal link's box overlaps, which orders and prunes nothing.
+double node_bound2(const Vec3& a, const Vec3& d, double dd, const Vec3& seg_lo, const Vec3& seg_hi, const Vec3& lo,
+                   const Vec3& hi) noexcept {
+  const double gap2 = (lo - seg_hi).cwiseMax(seg_lo - hi).cwiseMax(0.0).squaredNorm();
+  const Vec3 centre = 0.5 * (lo + hi);
+  const double u = detail::closest_parameter(a, d, dd, centre);
+  const Vec3 w = centre - (a + u * d);
+  const double len = w.norm();
+  if (!(len > 0.0)) return gap2;
+  const double axis = len - w.cwiseAbs().dot(hi - lo) * (0.5 / len);
+  return axis > 0.0 ? std::max(gap2, axis * axis) : gap2;
 }
 
 /// Fixed ray directions for parity: unit, no zero component, no two alike (so no ray runs along
@@ -359,7 +371,7 @@ MeshObstacle::Nearest MeshObstacle::nearest(const Vec3& a, const Vec3& d, double
   };
   Item stack[2 * kMaxDepth];
   int top = 0;
-  const double root2 = box_gap2(seg_lo, seg_hi, nodes_[0].lo, nodes_[0].hi);
+  const double root2 = node_bound2(a, d, dd, seg_lo, seg_hi, nodes_[0].lo, nodes_[0].hi);
   if (root2 < best2) stack[top++] = {0, root2};
   while (top > 0) {
     const Item item = stack[--top];
@@ -368,10 +380,23 @@ MeshObstacle::Nearest MeshObstacle::nearest(const Vec3& a, const Vec3& d, double
     if (node.count > 0) {
       for (std::uint32_t k = node.first; k < node.first + node.count; ++k) {
         const Tri& t = tris_[k];
-        // The triangle's ball: a cheap lower bound before the exact test.
+        // Cheap lower bounds before the exact test: the separating axis n from x, the segment's
+        // point nearest the centroid c (the triangle's points lie at least |c - x| - max (c - v) . n
+        // beyond x along n), and the triangle's plane when both ends are on one side of it.
         const double u = detail::closest_parameter(a, d, dd, t.centre);
-        const double lb = (a + u * d - t.centre).norm() - t.radius;
-        if (lb > 0.0 && lb * lb >= best2) continue;
+        const Vec3 w = t.centre - (a + u * d);
+        const double len = w.norm();
+        if (len > 0.0) {
+          const double reach = std::max({(t.centre - t.a).dot(w), (t.centre - t.b).dot(w), (t.centre - t.c).dot(w)});
+          const double lb = len - reach / len;
+          if (lb > 0.0 && lb * lb >= best2) continue;
+        }
+        const double sp = (a - t.a).dot(t.normal);
+        const double sq = sp + d.dot(t.normal);
+        if (sp * sq > 0.0) {
+          const double lb = std::min(std::abs(sp), std::abs(sq));
+          if (lb * lb >= best2) continue;
+        }
         const Candidate c = segment_triangle(a, d, point, t.a, t.b, t.c, t.normal);
         if (c.d2 < best2) {
           best2 = c.d2;
@@ -385,8 +410,8 @@ MeshObstacle::Nearest MeshObstacle::nearest(const Vec3& a, const Vec3& d, double
     }
     const std::uint32_t left = item.node + 1;
     const std::uint32_t right = node.first;
-    const double l2 = box_gap2(seg_lo, seg_hi, nodes_[left].lo, nodes_[left].hi);
-    const double r2 = box_gap2(seg_lo, seg_hi, nodes_[right].lo, nodes_[right].hi);
+    const double l2 = node_bound2(a, d, dd, seg_lo, seg_hi, nodes_[left].lo, nodes_[left].hi);
+    const double r2 = node_bound2(a, d, dd, seg_lo, seg_hi, nodes_[right].lo, nodes_[right].hi);
     // The nearer child last, so it is taken first.
     const bool left_first = l2 <= r2;
     const Item near_item = left_first ? Item{left, l2} : Item{right, r2};
