@@ -100,16 +100,17 @@ Candidate segment_triangle(const Vec3& p, const Vec3& d, bool point, const Vec3&
 /// has (y - x) . n <= 0 (x is a projection onto a convex set), every box point is at least
 /// |c - x| - sum |n_i| h_i beyond x along n: a separating axis. The box gap alone is 0 for every
 /// box a long diagonal link's box overlaps, which orders and prunes nothing.
-double node_bound2(const Vec3& a, const Vec3& d, double dd, const Vec3& seg_lo, const Vec3& seg_hi, const Vec3& lo,
-                   const Vec3& hi) noexcept {
-  const double gap2 = (lo - seg_hi).cwiseMax(seg_lo - hi).cwiseMax(0.0).squaredNorm();
-  const Vec3 centre = 0.5 * (lo + hi);
-  const double u = detail::closest_parameter(a, d, dd, centre);
+double node_bound2(const Vec3& a, const Vec3& d, double inv_dd, const Vec3& seg_centre, const Vec3& seg_half,
+                   const Vec3& centre, const Vec3& half) noexcept {
+  const double gap2 = ((centre - seg_centre).cwiseAbs() - half - seg_half).cwiseMax(0.0).squaredNorm();
+  const double u = detail::clamp01((centre - a).dot(d) * inv_dd);
   const Vec3 w = centre - (a + u * d);
-  const double len = w.norm();
-  if (!(len > 0.0)) return gap2;
-  const double axis = len - w.cwiseAbs().dot(hi - lo) * (0.5 / len);
-  return axis > 0.0 ? std::max(gap2, axis * axis) : gap2;
+  // The gap along n = w / |w| is |w| - s / |w| with s = sum |w_i| h_i; squared without a root.
+  const double len2 = w.squaredNorm();
+  const double s = w.cwiseAbs().dot(half);
+  if (!(len2 > s)) return gap2;
+  const double axis2 = (len2 - s) * (len2 - s) / len2;
+  return std::max(gap2, axis2);
 }
 
 /// Fixed ray directions for parity: unit, no zero component, no two alike (so no ray runs along
@@ -269,8 +270,6 @@ void MeshObstacle::build(const TriangleMesh& in) {
     const double twice_area = n.norm();
     t.normal = n / twice_area;
     t.centre = (t.a + t.b + t.c) / 3.0;
-    t.radius = std::sqrt(
-        std::max({(t.a - t.centre).squaredNorm(), (t.b - t.centre).squaredNorm(), (t.c - t.centre).squaredNorm()}));
     area_m2_ += 0.5 * twice_area;
     volume_m3_ += t.a.dot(t.b.cross(t.c)) / 6.0;
     lo = lo.cwiseMin(t.a).cwiseMin(t.b).cwiseMin(t.c);
@@ -284,17 +283,18 @@ void MeshObstacle::build(const TriangleMesh& in) {
   nodes_.clear();
   nodes_.reserve(2 * (nt / kLeafSize + 1));
   const auto bound = [&](std::uint32_t first, std::uint32_t count, Node& node) {
-    node.lo = Vec3::Constant(std::numeric_limits<double>::infinity());
-    node.hi = -node.lo;
+    Vec3 box_lo = Vec3::Constant(std::numeric_limits<double>::infinity());
+    Vec3 box_hi = -box_lo;
     for (std::uint32_t k = first; k < first + count; ++k) {
       const Tri& t = tris_[idx[k]];
-      node.lo = node.lo.cwiseMin(t.a).cwiseMin(t.b).cwiseMin(t.c);
-      node.hi = node.hi.cwiseMax(t.a).cwiseMax(t.b).cwiseMax(t.c);
+      box_lo = box_lo.cwiseMin(t.a).cwiseMin(t.b).cwiseMin(t.c);
+      box_hi = box_hi.cwiseMax(t.a).cwiseMax(t.b).cwiseMax(t.c);
     }
     // Widened by a few ulps of the extent, so the box bounds stay lower bounds after rounding.
-    const Vec3 pad = 1e-14 * (node.hi - node.lo).cwiseAbs() + Vec3::Constant(1e-300);
-    node.lo -= pad + 1e-15 * node.lo.cwiseAbs();
-    node.hi += pad + 1e-15 * node.hi.cwiseAbs();
+    const Vec3 pad =
+        1e-14 * (box_hi - box_lo) + 1e-15 * box_lo.cwiseAbs().cwiseMax(box_hi.cwiseAbs()) + Vec3::Constant(1e-300);
+    node.centre = 0.5 * (box_lo + box_hi);
+    node.half = 0.5 * (box_hi - box_lo) + pad;
   };
   const auto make = [&](std::uint32_t first, std::uint32_t count) {
     nodes_.push_back({});
@@ -360,9 +360,10 @@ void MeshObstacle::build(const TriangleMesh& in) {
 MeshObstacle::Nearest MeshObstacle::nearest(const Vec3& a, const Vec3& d, double bound_m) const noexcept {
   Nearest out;
   const bool point = d.isZero(0.0);
-  const Vec3 seg_lo = a.cwiseMin(a + d);
-  const Vec3 seg_hi = a.cwiseMax(a + d);
+  const Vec3 seg_centre = a + 0.5 * d;
+  const Vec3 seg_half = 0.5 * d.cwiseAbs();
   const double dd = d.squaredNorm();
+  const double inv_dd = dd > 0.0 ? 1.0 / dd : 0.0;
   double best2 = bound_m < std::numeric_limits<double>::infinity() ? bound_m * bound_m : bound_m;
   if (!(bound_m > 0.0)) best2 = 0.0;
   struct Item {
@@ -371,7 +372,7 @@ MeshObstacle::Nearest MeshObstacle::nearest(const Vec3& a, const Vec3& d, double
   };
   Item stack[2 * kMaxDepth];
   int top = 0;
-  const double root2 = node_bound2(a, d, dd, seg_lo, seg_hi, nodes_[0].lo, nodes_[0].hi);
+  const double root2 = node_bound2(a, d, inv_dd, seg_centre, seg_half, nodes_[0].centre, nodes_[0].half);
   if (root2 < best2) stack[top++] = {0, root2};
   while (top > 0) {
     const Item item = stack[--top];
@@ -383,14 +384,12 @@ MeshObstacle::Nearest MeshObstacle::nearest(const Vec3& a, const Vec3& d, double
         // Cheap lower bounds before the exact test: the separating axis n from x, the segment's
         // point nearest the centroid c (the triangle's points lie at least |c - x| - max (c - v) . n
         // beyond x along n), and the triangle's plane when both ends are on one side of it.
-        const double u = detail::closest_parameter(a, d, dd, t.centre);
+        const double u = detail::clamp01((t.centre - a).dot(d) * inv_dd);
         const Vec3 w = t.centre - (a + u * d);
-        const double len = w.norm();
-        if (len > 0.0) {
-          const double reach = std::max({(t.centre - t.a).dot(w), (t.centre - t.b).dot(w), (t.centre - t.c).dot(w)});
-          const double lb = len - reach / len;
-          if (lb > 0.0 && lb * lb >= best2) continue;
-        }
+        const double len2 = w.squaredNorm();
+        const double reach =
+            std::max({(t.centre - t.a).dot(w), (t.centre - t.b).dot(w), (t.centre - t.c).dot(w)});  // times |w|
+        if (len2 > reach && (len2 - reach) * (len2 - reach) >= best2 * len2) continue;
         const double sp = (a - t.a).dot(t.normal);
         const double sq = sp + d.dot(t.normal);
         if (sp * sq > 0.0) {
@@ -410,8 +409,8 @@ MeshObstacle::Nearest MeshObstacle::nearest(const Vec3& a, const Vec3& d, double
     }
     const std::uint32_t left = item.node + 1;
     const std::uint32_t right = node.first;
-    const double l2 = node_bound2(a, d, dd, seg_lo, seg_hi, nodes_[left].lo, nodes_[left].hi);
-    const double r2 = node_bound2(a, d, dd, seg_lo, seg_hi, nodes_[right].lo, nodes_[right].hi);
+    const double l2 = node_bound2(a, d, inv_dd, seg_centre, seg_half, nodes_[left].centre, nodes_[left].half);
+    const double r2 = node_bound2(a, d, inv_dd, seg_centre, seg_half, nodes_[right].centre, nodes_[right].half);
     // The nearer child last, so it is taken first.
     const bool left_first = l2 <= r2;
     const Item near_item = left_first ? Item{left, l2} : Item{right, r2};
@@ -426,8 +425,8 @@ MeshObstacle::Nearest MeshObstacle::nearest(const Vec3& a, const Vec3& d, double
 int MeshObstacle::crossings(const Vec3& p, const Vec3& dir) const noexcept {
   const Vec3 inv = dir.cwiseInverse();
   const auto hits_box = [&](const Node& n) {
-    const Vec3 t0 = (n.lo - p).cwiseProduct(inv);
-    const Vec3 t1 = (n.hi - p).cwiseProduct(inv);
+    const Vec3 t0 = (n.centre - n.half - p).cwiseProduct(inv);
+    const Vec3 t1 = (n.centre + n.half - p).cwiseProduct(inv);
     const double enter = t0.cwiseMin(t1).maxCoeff();
     const double leave = t0.cwiseMax(t1).minCoeff();
     return leave >= std::max(enter, 0.0);
@@ -468,7 +467,7 @@ int MeshObstacle::crossings(const Vec3& p, const Vec3& dir) const noexcept {
 bool MeshObstacle::contains(const Vec3& p) const noexcept {
   if (!closed_) return false;
   const Node& root = nodes_[0];
-  if ((p.array() < root.lo.array()).any() || (p.array() > root.hi.array()).any()) return false;
+  if (((p - root.centre).cwiseAbs().array() > root.half.array()).any()) return false;
   const bool first = (crossings(p, kRays[0]) & 1) != 0;
   const bool second = (crossings(p, kRays[1]) & 1) != 0;
   if (first == second) return first;

@@ -95,7 +95,8 @@ TriangleMesh read_mesh_file(const std::string& path, double scale) {
   std::vector<std::pair<const aiNode*, aiMatrix4x4>> todo;
   if (scene->mRootNode) todo.emplace_back(scene->mRootNode, scene->mRootNode->mTransformation);
   while (!todo.empty()) {
-    const auto [node, transform] = todo.back();
+    const aiNode* node = todo.back().first;
+    const aiMatrix4x4 transform = todo.back().second;
     todo.pop_back();
     for (unsigned c = 0; c < node->mNumChildren; ++c) {
       todo.emplace_back(node->mChildren[c], transform * node->mChildren[c]->mTransformation);

@@ -311,6 +311,12 @@ TEST(CapsuleMeshDistance, MatchesBruteForceOnAClosedTorus) {
   record("worst_error_m", compare_with_brute_force(torus, 1601, scaled(3000)));
 }
 
+// A finer mesh: a deeper hierarchy, where a bound that is not one would hide the nearest triangle.
+TEST(CapsuleMeshDistance, MatchesBruteForceOnAFineTorus) {
+  const MeshObstacle torus(test::torus_mesh(0.3, 0.1, 50, 30));
+  record("worst_error_m", compare_with_brute_force(torus, 1607, scaled(300)));
+}
+
 TEST(CapsuleMeshDistance, MatchesBruteForceOnAClosedSphere) {
   const MeshObstacle sphere(test::sphere_mesh(0.3, 12, 8, Vec3(0.2, 0.1, -0.3)));
   record("worst_error_m", compare_with_brute_force(sphere, 1602, scaled(3000)));

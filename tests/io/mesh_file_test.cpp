@@ -223,8 +223,10 @@ TEST_F(MeshFile, BadFilesAreRefusedWithTheirMessage) {
   // E-MESH-09: more than 200,000 triangles (10 MB of binary STL).
   std::vector<std::array<Vec3, 3>> many(kMaxMeshTriangles + 1);
   for (std::size_t i = 0; i < many.size(); ++i) {
-    const double x = 1e-3 * static_cast<double>(i % 1000);
-    const double y = 1e-3 * static_cast<double>(i / 1000);
+    const std::size_t column = i % 1000;
+    const std::size_t row = i / 1000;  // a grid of 1000 columns
+    const double x = 1e-3 * static_cast<double>(column);
+    const double y = 1e-3 * static_cast<double>(row);
     many[i] = {Vec3(x, y, 0), Vec3(x + 1e-3, y, 0), Vec3(x, y + 1e-3, 0)};
   }
   const std::string huge = write(dir_, "many.stl", binary_stl(many));

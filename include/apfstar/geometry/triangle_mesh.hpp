@@ -42,9 +42,11 @@
 // An open mesh met by the axis gives -r exactly (its sdf is 0 there).
 //
 // Pruning: capsule_mesh_distance(c, mesh, limit_m) is exact whenever the true distance_m is below
-// limit_m; otherwise it returns some value >= limit_m (the hierarchy skips every box farther from
-// the axis than min(limit_m + r, the best triangle so far)). limit_m = infinity (the default)
-// always gives the exact value. Preconditions: limit_m >= 0, a finite capsule.
+// limit_m; otherwise it returns some value >= limit_m (the hierarchy skips every box, and a leaf
+// every triangle, whose lower bound on its distance from the axis is at least min(limit_m + r,
+// the best triangle so far); the bounds are true ones: the gap between the axis's box and the
+// node's, a separating axis through the node's (triangle's) centre, the triangle's plane).
+// limit_m = infinity (the default) always gives the exact value. Preconditions: limit_m >= 0, a finite capsule.
 //
 // Witnesses (CellDistance): on_first_m the axis point, on_second_m the surface point nearest to
 // it, normal the direction that moves the link out: (on_first - on_second) / |...| apart, the way
@@ -104,7 +106,9 @@ class MeshObstacle {
   /// A sphere holding every vertex: the centre of the vertices' bounding box, the farthest vertex.
   [[nodiscard]] const Sphere& bounding_sphere() const noexcept { return sphere_; }
   /// The vertices' axis-aligned bounding box.
-  [[nodiscard]] Box bounds() const noexcept { return {nodes_.front().lo, nodes_.front().hi}; }
+  [[nodiscard]] Box bounds() const noexcept {
+    return {nodes_.front().centre - nodes_.front().half, nodes_.front().centre + nodes_.front().half};
+  }
   /// Total area of the kept triangles, m^2.
   [[nodiscard]] double area_m2() const noexcept { return area_m2_; }
   /// Enclosed volume, m^3 (closed meshes; 0 for an open one).
@@ -135,16 +139,15 @@ class MeshObstacle {
 
  private:
   struct Node {
-    Vec3 lo = Vec3::Zero();
-    Vec3 hi = Vec3::Zero();
+    Vec3 centre = Vec3::Zero();  ///< the box: centre +- half
+    Vec3 half = Vec3::Zero();
     std::uint32_t first = 0;  ///< leaf: first triangle; inner: the right child (the left is the next node)
     std::uint32_t count = 0;  ///< leaf: triangles in it (> 0); inner: 0
   };
   struct Tri {
     Vec3 a, b, c;
-    Vec3 normal;    ///< unit, outward when closed
-    Vec3 centre;    ///< the centroid, with radius: a ball holding the triangle (a cheap lower bound)
-    double radius;  ///< max distance from the centroid to a vertex
+    Vec3 normal;  ///< unit, outward when closed
+    Vec3 centre;  ///< the centroid (the cheap lower bound's separating axis runs through it)
   };
 
   MeshObstacle() = default;
