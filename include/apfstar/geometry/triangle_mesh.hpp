@@ -103,9 +103,10 @@ class MeshObstacle {
   [[nodiscard]] std::size_t dropped_triangles() const noexcept { return dropped_; }
   /// Triangles flipped to make the orientation consistent and outward.
   [[nodiscard]] std::size_t flipped_triangles() const noexcept { return flipped_; }
-  /// A sphere holding every vertex: the centre of the vertices' bounding box, the farthest vertex.
+  /// A sphere holding every kept triangle: the centre of their vertices' box, the farthest vertex.
   [[nodiscard]] const Sphere& bounding_sphere() const noexcept { return sphere_; }
-  /// The vertices' axis-aligned bounding box.
+  /// The kept triangles' axis-aligned bounding box (widened by ~1e-14 of its size, so that it holds
+  /// them after rounding).
   [[nodiscard]] Box bounds() const noexcept {
     return {nodes_.front().centre - nodes_.front().half, nodes_.front().centre + nodes_.front().half};
   }
