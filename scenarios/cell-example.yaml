@@ -1,8 +1,9 @@
 # A worked robot cell (docs/file-formats.md, "Scenario file"): the IRB120 on the floor beside a
 # table, moving the flange from one side of a fixture to the other. Every shape is exact: the
 # table top is a 2 cm slab 0.2 m above the floor, which as the paper's bounding sphere (Eq. 3)
-# would swallow the robot's base.
-description: "A robot cell: floor, table with a fixture and a clamp, two fences, a pillar"
+# would swallow the robot's base. The clamp block is a CAD mesh in millimetres
+# (scenarios/fixture.stl, written by scripts/make-fixture-mesh.py).
+description: "A robot cell: floor, table with a fixture, a clamp and a mesh clamp block, two fences, a pillar"
 start: {position: [0.40, 0.30, 0.36]}
 goal: {position: [0.40, -0.30, 0.36]}
 floor: true
@@ -14,3 +15,4 @@ obstacles:
   - {name: fence back, cuboid: {center: [-0.45, 0, 0.6], size: [0.02, 1.4, 1.2]}}
   - {name: fence side, plane: {point: [0, -0.65, 0], normal: [0, 1, 0]}}
   - {name: pillar, cylinder: {from: [-0.25, 0.45, 0], to: [-0.25, 0.45, 1.2], radius: 0.06}}
+  - {name: clamp block, mesh: {file: fixture.stl, position: [0.52, 0.14, 0.20], scale: 0.001}}

@@ -44,6 +44,8 @@ CollisionModel::CollisionModel(const Robot& robot, std::vector<Obstacle> obstacl
       cylinders_.push_back({index, *y, bound->center_m, bound->radius_m});
     } else if (const auto* c = std::get_if<Capsule>(&shape)) {
       capsule_obstacles_.push_back({index, *c, bound->center_m, bound->radius_m});
+    } else if (const auto* m = std::get_if<MeshShape>(&shape)) {
+      meshes_.push_back({index, m->mesh.get(), bound->center_m, bound->radius_m});
     }
   }
   obstacle_columns_ = SphereColumns(spheres_);

@@ -24,7 +24,7 @@ std::vector<Obstacle> sphere_obstacles(const std::vector<Sphere>& spheres) {
 }
 
 const char* shape_kind(const ObstacleShape& shape) noexcept {
-  static constexpr const char* kNames[] = {"sphere", "cuboid", "cylinder", "capsule", "plane"};
+  static constexpr const char* kNames[] = {"sphere", "cuboid", "cylinder", "capsule", "plane", "mesh"};
   return kNames[shape.index()];
 }
 
@@ -48,6 +48,7 @@ std::optional<Sphere> enclosing_sphere(const ObstacleShape& shape) noexcept {
                           return Sphere{0.5 * (c.a_m + c.b_m), 0.5 * (c.b_m - c.a_m).norm() + c.radius_m};
                         },
                         [](const HalfSpace&) -> std::optional<Sphere> { return std::nullopt; },
+                        [](const MeshShape& m) -> std::optional<Sphere> { return m.mesh->bounding_sphere(); },
                     },
                     shape);
 }
@@ -71,6 +72,7 @@ CellDistance capsule_obstacle_distance(const Capsule& c, const ObstacleShape& sh
                         [&](const Cylinder& y) { return capsule_cylinder_distance(c, y); },
                         [&](const Capsule& o) { return capsule_capsule_cell_distance(c, o); },
                         [&](const HalfSpace& h) { return capsule_half_space_distance(c, h); },
+                        [&](const MeshShape& m) { return capsule_mesh_distance(c, *m.mesh); },
                     },
                     shape);
 }

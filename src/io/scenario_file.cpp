@@ -8,6 +8,7 @@
 
 #include "apfstar/core/error.hpp"
 #include "apfstar/geometry/bounding.hpp"
+#include "apfstar/io/mesh_file.hpp"
 #include "apfstar/io/robot_file.hpp"
 #include "apfstar/io/urdf_file.hpp"
 #include "apfstar/registry/planners.hpp"
@@ -69,15 +70,53 @@ Capsule segment_shape(const Field& f) {
 
 /// The shape of one obstacle entry; the paper's forms (a sphere, a box or points as their
 /// bounding spheres, Eq. 3) and the exact cell shapes.
-ObstacleShape obstacle_shape(const Field& f) {
+/// `{mesh: {file, position, orientation, scale}}`: the file relative to the scenario's folder,
+/// read by assimp (io/mesh_file.hpp), placed in the cell; `bounding: sphere` gives the paper's
+/// bounding sphere of its vertices instead (the smallest enclosing one, as for `points`).
+ObstacleShape mesh_shape(const Field& f, const std::string& folder) {
+  f.only_keys({"mesh", "bounding", "name"});
+  const Field m = f["mesh"];
+  m.only_keys({"file", "position", "orientation", "scale"});
+  const std::string file = m["file"].text();
+  if (file.empty()) m["file"].fail("the mesh file name is empty");
+  const std::string path = file[0] == '/' || folder.empty() ? file : folder + "/" + file;
+  const Vec3 position = m.has("position") ? m["position"].point_m() : Vec3::Zero();
+  const Mat3 rotation = m.has("orientation") ? unit_quaternion(m["orientation"]).toRotationMatrix() : Mat3::Identity();
+  const double scale = m.has("scale") ? m["scale"].positive() : 1.0;
+  bool bounding_sphere = false;
+  if (f.has("bounding")) {
+    const std::string b = f["bounding"].text();
+    if (b != "sphere" && b != "none") f["bounding"].fail("expected 'sphere' or 'none', got '" + b + "'");
+    bounding_sphere = b == "sphere";
+  }
+  TriangleMesh mesh;
+  try {
+    mesh = read_mesh_file(path, scale);
+  } catch (const InputError& e) {
+    m["file"].fail(e.what());
+  }
+  for (Vec3& v : mesh.vertices_m) v = position + rotation * v;
+  if (bounding_sphere) return minimal_enclosing_sphere(mesh.vertices_m);
+  try {
+    return MeshShape{std::make_shared<const MeshObstacle>(mesh), file};
+  } catch (const std::invalid_argument& e) {
+    m["file"].fail(path + ": " + e.what());
+  }
+}
+
+ObstacleShape obstacle_shape(const Field& f, const std::string& folder) {
   static constexpr std::initializer_list<const char*> kForms = {"center",   "box",     "points", "cuboid",
-                                                                "cylinder", "capsule", "plane"};
-  f.only_keys({"center", "radius", "box", "points", "cuboid", "cylinder", "capsule", "plane", "name"});
+                                                                "cylinder", "capsule", "plane",  "mesh"};
+  f.only_keys(
+      {"center", "radius", "box", "points", "cuboid", "cylinder", "capsule", "plane", "mesh", "bounding", "name"});
   int forms = 0;
   for (const char* k : kForms) forms += int(f.has(k));
   if (forms != 1 || (f.has("center") != f.has("radius"))) {
-    f.fail("give exactly one shape: {center, radius} (a sphere), box, points, cuboid, cylinder, capsule or plane");
+    f.fail(
+        "give exactly one shape: {center, radius} (a sphere), box, points, cuboid, cylinder, capsule, plane or "
+        "mesh");
   }
+  if (f.has("mesh")) return mesh_shape(f, folder);
   if (f.has("box")) {
     f.only_keys({"box", "name"});
     const Field b = f["box"];
@@ -142,12 +181,12 @@ ObstacleShape obstacle_shape(const Field& f) {
 }
 
 /// One obstacle entry; an error inside a named one says its name.
-Obstacle obstacle(const Field& f) {
+Obstacle obstacle(const Field& f, const std::string& folder) {
   f.require_map();
   Obstacle o;
   if (f.has("name")) o.name = f["name"].text();
   try {
-    o.shape = obstacle_shape(f);
+    o.shape = obstacle_shape(f, folder);
   } catch (const InputError& e) {
     if (o.name.empty()) throw;
     throw InputError(std::string(e.what()) + " (obstacle '" + o.name + "')");
@@ -289,6 +328,12 @@ Robot robot_from_files(const std::string& path, const std::vector<SourceFile>* e
   return yaml ? parse_urdf_text(*text, path, *yaml, yaml_file) : parse_urdf_text(*text, path);
 }
 
+/// The folder a scenario's relative paths start from ("" for a bare file name).
+std::string folder_of(const std::string& scenario) {
+  const auto slash = scenario.find_last_of('/');
+  return slash == std::string::npos ? "" : scenario.substr(0, slash);
+}
+
 Scenario parse_scenario(const std::string& text, const std::string& name, const std::vector<SourceFile>* embedded) {
   const Field root = io::parse_yaml_text(text, name);
   root.only_keys({"robot", "start", "goal", "obstacles", "floor", "planner", "tool", "kind", "name", "description"});
@@ -316,7 +361,7 @@ Scenario parse_scenario(const std::string& text, const std::string& name, const 
     const std::size_t n = obs.node().IsNull() ? 0 : obs.size();
     if (n > kMaxObstacles) obs.fail("more than " + std::to_string(kMaxObstacles) + " obstacles");
     for (std::size_t i = 0; i < n; ++i) {
-      s.obstacles.push_back(obstacle(obs.at(i)));
+      s.obstacles.push_back(obstacle(obs.at(i), folder_of(name)));
       s.obstacle_where.push_back(obs.at(i).where());
     }
   }

@@ -171,6 +171,17 @@ json shapes_json(const std::vector<Obstacle>& obstacles) {
     } else if (const auto* h = std::get_if<HalfSpace>(&ob.shape)) {
       j["point"] = vec_json(h->point_m);
       j["normal"] = vec_json(h->normal);
+    } else if (const auto* m = std::get_if<MeshShape>(&ob.shape)) {
+      // The placed mesh as the planner sees it: flat [x, y, z, ...] (m) and [i, j, k, ...].
+      const TriangleMesh& t = m->mesh->mesh();
+      json v = json::array();
+      for (const Vec3& p : t.vertices_m) v.insert(v.end(), {p.x(), p.y(), p.z()});
+      json f = json::array();
+      for (const auto& tri : t.triangles) f.insert(f.end(), {tri[0], tri[1], tri[2]});
+      j["file"] = m->file;
+      j["closed"] = m->mesh->closed();
+      j["vertices"] = std::move(v);
+      j["triangles"] = std::move(f);
     }
     out.push_back(std::move(j));
   }

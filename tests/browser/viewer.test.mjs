@@ -169,9 +169,10 @@ test('a cell of exact shapes is drawn shape by shape, each with its name for the
   const s = await page.evaluate(() => ({ ...window.apfstarScene, shapes: { ...window.apfstarScene.shapes },
     shapeLabels: [...window.apfstarScene.shapeLabels] }));
   assert.deepEqual(errors, []);
-  // scenarios/cell-example.yaml: three cuboids, two cylinders, a capsule, a plane and the floor.
-  assert.deepEqual(s.shapes, { sphere: 0, cuboid: 3, cylinder: 2, capsule: 1, plane: 2 });
-  assert.equal(s.obstacles, 8);
+  // scenarios/cell-example.yaml: three cuboids, two cylinders, a capsule, a plane, a mesh and the floor.
+  assert.deepEqual(s.shapes, { sphere: 0, cuboid: 3, cylinder: 2, capsule: 1, plane: 2, mesh: 1 });
+  assert.equal(s.obstacles, 9);
+  assert.ok(s.shapeLabels.includes('clamp block (mesh)'), s.shapeLabels.join(' | '));
   assert.ok(s.shapeLabels.includes('table top (cuboid)'), s.shapeLabels.join(' | '));
   assert.ok(s.shapeLabels.includes('floor (plane)'), s.shapeLabels.join(' | '));
   assert.equal(s.paths.length, 1);

@@ -3,6 +3,9 @@
 // test parses docs/errors.md so that the catalogue and these cases cannot drift apart.
 #include <gtest/gtest.h>
 
+#include <array>
+#include <cmath>
+#include <cstdint>
 #include <filesystem>
 #include <fstream>
 #include <functional>
@@ -64,6 +67,32 @@ std::function<std::string()> shipped_robot_with(std::string from, std::string to
     if (at != std::string::npos) s.replace(at, from.size(), to);
     return s;
   };
+}
+
+/// A scenario whose one obstacle is the mesh file `file` (relative to the scenario's folder).
+std::function<std::string()> mesh_scenario(const std::string& file, const std::string& extra = "") {
+  return scenario("obstacles:\n  - {name: part, mesh: {file: " + file + extra + "}}\n");
+}
+
+/// A binary STL of `triangles` (each three corners); its 80-byte header is spaces.
+std::string binary_stl(const std::vector<std::array<std::array<float, 3>, 3>>& triangles) {
+  std::string b(80, ' ');
+  const auto put = [&](const void* p, std::size_t n) { b.append(static_cast<const char*>(p), n); };
+  const auto count = static_cast<std::uint32_t>(triangles.size());
+  put(&count, 4);
+  const float normal[3] = {0, 0, 0};
+  const std::uint16_t attributes = 0;
+  for (const auto& t : triangles) {
+    put(normal, 12);
+    for (const auto& v : t) put(v.data(), 12);
+    put(&attributes, 2);
+  }
+  return b;
+}
+
+/// One glob of the message a mesh error ends with: the scenario's key, then the file and why.
+std::string mesh_error(const std::string& why) {
+  return "s.yaml: obstacles\\[0\\].mesh.file \\(line 4\\): .*part[.a-z]*: " + why + " \\(obstacle 'part'\\)";
 }
 
 std::string csv_rows(std::size_t rows, const std::string& row) {
@@ -244,7 +273,7 @@ std::vector<Case> cases() {
        kPlan,
        2,
        {"s.yaml: obstacles\\[0\\] \\(line 4\\): give exactly one shape: \\{center, radius\\} \\(a sphere\\), box, "
-        "points, cuboid, cylinder, capsule or plane"}},
+        "points, cuboid, cylinder, capsule, plane or mesh"}},
       {"E-SCN-26",
        {{"s.yaml", scenario("obstacles:\n  - {cuboid: {center: [0.5, 0, 0.5], size: [0.1, 0.1, 0]}}\n")}},
        kPlan,
@@ -274,6 +303,67 @@ std::vector<Case> cases() {
        kPlan,
        2,
        {"s.yaml: floor \\(line 3\\): expected true or false, got 'maybe'"}},
+      // ---- mesh obstacles (io/mesh_file.hpp)
+      {"E-MESH-01",
+       {{"s.yaml", mesh_scenario("part.stl")}},
+       kPlan,
+       2,
+       {mesh_error("cannot open the mesh file for reading")}},
+      {"E-MESH-02",
+       {{"s.yaml", mesh_scenario("part.stl")}, {"part.stl", text("")}},
+       kPlan,
+       2,
+       {mesh_error("the mesh file is empty")}},
+      {"E-MESH-03",
+       {{"s.yaml", mesh_scenario("part.stl")},
+        {"part.stl", [] { return std::string((std::size_t{64} << 20) + 1, ' '); }}},
+       kPlan,
+       2,
+       {mesh_error("the mesh file is [0-9.]+ MiB, more than the limit of 64 MiB for a mesh file")}},
+      {"E-MESH-04",
+       {{"s.yaml", mesh_scenario("part.stl")}, {"part.stl", text("these are my notes, not a mesh\n")}},
+       kPlan,
+       2,
+       {mesh_error("not a mesh file assimp can read: .+")}},
+      {"E-MESH-05",
+       {{"s.yaml", mesh_scenario("part.obj")}, {"part.obj", text("v 0 0 0\nv 1 0 0\nv 0 1 0\nl 1 2\nl 2 3\n")}},
+       kPlan,
+       2,
+       {mesh_error("no triangles in the mesh file \\(only points or lines, or no mesh\\)")}},
+      {"E-MESH-06",
+       {{"s.yaml", mesh_scenario("part.stl")},
+        {"part.stl",
+         [] {
+           return binary_stl({{{{0.5f, 0, 0}, {std::nanf(""), 0, 0}, {0.5f, 0.1f, 0}}}});
+         }}},
+       kPlan,
+       2,
+       {mesh_error("vertex [0-9]+ of mesh [0-9]+ \\(.*\\) is not finite")}},
+      {"E-MESH-07",
+       {{"s.yaml", mesh_scenario("part.obj")}, {"part.obj", text("v 2000 0 0\nv 2000 10 0\nv 2000 0 10\nf 1 2 3\n")}},
+       kPlan,
+       2,
+       {mesh_error(
+           "vertex [0-9]+ of mesh [0-9]+ \\(.*\\) is beyond the bound of 1000 m on coordinates after scaling by 1")}},
+      {"E-MESH-08",
+       {{"s.yaml", mesh_scenario("part.obj")}, {"part.obj", text("v 0.5 0 0\nv 0.6 0 0\nv 0.7 0 0\nf 1 2 3\n")}},
+       kPlan,
+       2,
+       {mesh_error("all 1 triangles have zero area \\(no surface\\)")}},
+      {"E-MESH-09",
+       {{"s.yaml", mesh_scenario("part.stl")},
+        {"part.stl",
+         [] {
+           std::vector<std::array<std::array<float, 3>, 3>> many;
+           for (int i = 0; i <= 200000; ++i) {
+             const float x = 0.5f + 1e-6f * static_cast<float>(i % 1000), y = 1e-6f * static_cast<float>(i / 1000);
+             many.push_back({{{x, y, 0}, {x + 1e-3f, y, 0}, {x, y + 1e-3f, 0}}});
+           }
+           return binary_stl(many);
+         }}},
+       kPlan,
+       2,
+       {mesh_error("more than the limit of 200000 triangles for a mesh")}},
       // ---- the problem: limits, collisions, reach
       {"E-PRB-01",
        {{"s.yaml", text("start: {joints_deg: [0, 150, 0, 0, 0, 0]}\n" + kGoal)}},

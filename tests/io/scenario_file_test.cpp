@@ -297,7 +297,7 @@ TEST(ScenarioFile, BadCellShapesNameTheObstacleAndTheKey) {
             "s.yaml: obstacles[0].plane.normal (line 4): the normal has zero length: it names no side of the plane");
   EXPECT_EQ(error_of(kStartGoal + "obstacles:\n  - {name: x}\n"),
             "s.yaml: obstacles[0] (line 4): give exactly one shape: {center, radius} (a sphere), box, points, cuboid, "
-            "cylinder, capsule or plane (obstacle 'x')");
+            "cylinder, capsule, plane or mesh (obstacle 'x')");
   EXPECT_NE(error_of(kStartGoal + "obstacles:\n  - {cuboid: {center: [0, 0, 0], size: [1, 1, 1], spin: 1}}\n")
                 .find("unknown key 'spin'"),
             std::string::npos);

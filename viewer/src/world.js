@@ -43,13 +43,13 @@ function alongSegment(geometry, material, from, to) {
 const PLANE_SIDE_M = 2.4;
 
 /**
- * The exact cell shapes (data.shapes, docs/viewer.md): cuboids, cylinders, capsules and planes,
+ * The exact cell shapes (data.shapes, docs/viewer.md): cuboids, cylinders, capsules, planes and meshes,
  * one mesh each, named for the hover label; spheres stay in the instanced mesh above. Returns
  * the group and the count of each kind drawn.
  */
 function addShapes(scene, shapes) {
   const group = new THREE.Group();
-  const counts = { sphere: 0, cuboid: 0, cylinder: 0, capsule: 0, plane: 0 };
+  const counts = { sphere: 0, cuboid: 0, cylinder: 0, capsule: 0, plane: 0, mesh: 0 };
   const material = () => new THREE.MeshLambertMaterial({
     color: OBSTACLE, transparent: true, opacity: 0.5, depthWrite: false, side: THREE.DoubleSide,
   });
@@ -71,6 +71,12 @@ function addShapes(scene, shapes) {
       mesh.material.opacity = 0.25;
       mesh.position.set(...s.point);
       mesh.quaternion.setFromUnitVectors(new THREE.Vector3(0, 0, 1), new THREE.Vector3(...s.normal));
+    } else if (s.kind === 'mesh') {
+      const geometry = new THREE.BufferGeometry();
+      geometry.setAttribute('position', new THREE.Float32BufferAttribute(s.vertices, 3));
+      geometry.setIndex(s.triangles);
+      geometry.computeVertexNormals();
+      mesh = new THREE.Mesh(geometry, material());
     }
     if (s.kind in counts) counts[s.kind] += 1;
     if (!mesh) continue;

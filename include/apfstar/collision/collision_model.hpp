@@ -188,6 +188,7 @@ class CollisionModel {
   std::vector<Bounded<Cuboid>> cuboids_;
   std::vector<Bounded<Cylinder>> cylinders_;
   std::vector<Bounded<Capsule>> capsule_obstacles_;
+  std::vector<Bounded<const MeshObstacle*>> meshes_;  ///< owned by obstacles_' MeshShapes
   std::vector<PlaneEntry> planes_;
   std::vector<ModelCapsule> capsules_;
   std::vector<int> obstacle_capsules_;
@@ -255,7 +256,7 @@ void CollisionModel::for_each_pair(const LinkGeometry& g, Limit&& limit, Visit&&
       }
     }
   }
-  if (!planes_.empty() || !cuboids_.empty() || !cylinders_.empty() || !capsule_obstacles_.empty()) {
+  if (!planes_.empty() || !cuboids_.empty() || !cylinders_.empty() || !capsule_obstacles_.empty() || !meshes_.empty()) {
     cell_pairs(g, limit, visit);
   }
 }
@@ -285,6 +286,14 @@ void CollisionModel::cell_pairs(const LinkGeometry& g, Limit& limit, Visit& visi
     bounded_pairs(i, g, cuboids_, limit, visit, capsule_cuboid_distance);
     bounded_pairs(i, g, cylinders_, limit, visit, capsule_cylinder_distance);
     bounded_pairs(i, g, capsule_obstacles_, limit, visit, capsule_capsule_cell_distance);
+    // A mesh prunes its hierarchy against the limit: a value >= the limit means "not closer".
+    for (const Bounded<const MeshObstacle*>& e : meshes_) {
+      const PairIndex pair{ClosestPair::Kind::kObstacle, i, e.index, -1};
+      const double lim = limit(pair);
+      const CapsuleBounds& b = g.bounds[i];
+      if (detail::beyond_limit((b.centre_m - e.centre_m).squaredNorm(), b.reach_m + e.reach_m, lim)) continue;
+      visit(pair, capsule_mesh_distance(c, *e.shape, std::max(lim + kPairSlack_m, 0.0)).distance_m);
+    }
   }
 }
 

@@ -3,6 +3,7 @@
 // cylinders, capsules and half-spaces are the cell shapes of cell_shapes.hpp. Metres.
 #pragma once
 
+#include <memory>
 #include <optional>
 #include <string>
 #include <variant>
@@ -11,11 +12,19 @@
 #include "apfstar/geometry/cell_distance.hpp"
 #include "apfstar/geometry/cell_shapes.hpp"
 #include "apfstar/geometry/shapes.hpp"
+#include "apfstar/geometry/triangle_mesh.hpp"
 
 namespace apfstar {
 
+/// A triangle mesh placed in the cell (its vertices in the base frame), shared: a mesh and its
+/// hierarchy are built once and copied by reference with the scenario and the model.
+struct MeshShape {
+  std::shared_ptr<const MeshObstacle> mesh;
+  std::string file;  ///< the mesh file as the scenario names it (for messages and the viewer)
+};
+
 /// The shapes an obstacle can have. The order is the scenario file's and the viewer's.
-using ObstacleShape = std::variant<Sphere, Cuboid, Cylinder, Capsule, HalfSpace>;
+using ObstacleShape = std::variant<Sphere, Cuboid, Cylinder, Capsule, HalfSpace, MeshShape>;
 
 struct Obstacle {
   ObstacleShape shape;
@@ -25,14 +34,14 @@ struct Obstacle {
 /// Spheres as unnamed obstacles (the paper's scenes).
 [[nodiscard]] std::vector<Obstacle> sphere_obstacles(const std::vector<Sphere>& spheres);
 
-/// "sphere", "cuboid", "cylinder", "capsule" or "plane": the scenario file's key.
+/// "sphere", "cuboid", "cylinder", "capsule", "plane" or "mesh": the scenario file's key.
 [[nodiscard]] const char* shape_kind(const ObstacleShape& shape) noexcept;
 
 /// "obstacle 3" or "obstacle 3 ('table')", the index counted from 1 as in every message.
 [[nodiscard]] std::string obstacle_label(const Obstacle& obstacle, int index);
 
 /// The smallest sphere this module knows around the shape (exact for spheres, capsules, cuboids
-/// and cylinders), or none for an unbounded half-space.
+/// and cylinders; a mesh's from MeshObstacle), or none for an unbounded half-space.
 [[nodiscard]] std::optional<Sphere> enclosing_sphere(const ObstacleShape& shape) noexcept;
 
 /// Capsule to obstacle in cell_distance.hpp's convention (the signed distance, the capsule's
