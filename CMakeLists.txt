@@ -14,6 +14,21 @@ option(APFSTAR_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSaniti
 option(APFSTAR_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(APFSTAR_BUILD_BENCH "Build the Google Benchmark programs" ON)
 option(APFSTAR_FUZZ "Build the libFuzzer targets in fuzz/ (clang only; see scripts/fuzz.sh)" OFF)
+# The Python module `apfstar` (python/, docs/python.md) and its pytest suite. Off by default under
+# the sanitizers: an extension instrumented with AddressSanitizer cannot be loaded into an
+# uninstrumented interpreter (ASan's runtime must be the first library of the process; Debian's
+# /usr/bin/python3 is not built with it), so the asan preset builds neither the module nor its tests.
+if(APFSTAR_SANITIZE OR APFSTAR_FUZZ)
+  set(APFSTAR_PYTHON_DEFAULT OFF)
+else()
+  set(APFSTAR_PYTHON_DEFAULT ON)
+endif()
+option(APFSTAR_PYTHON "Build the Python module apfstar (pybind11, python/)" ${APFSTAR_PYTHON_DEFAULT})
+if(APFSTAR_PYTHON)
+  # The layers' static libraries are linked into the module, a shared object: position-independent
+  # code (every target of the build, so that one set of libraries serves the tool and the module).
+  set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+endif()
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(yaml-cpp REQUIRED)
@@ -38,6 +53,11 @@ if(APFSTAR_NATIVE)
   # g++ 12 reports a false -Wmaybe-uninitialized inside its own AVX-512 intrinsics when Eigen's
   # Householder code is inlined; the portable build keeps the warning.
   target_compile_options(apfstar_options INTERFACE -march=native -Wno-maybe-uninitialized)
+endif()
+if(APFSTAR_PYTHON AND CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
+  # With -fPIC, g++ treats every exported function as replaceable at load time and stops inlining
+  # calls to it within its own file; nothing here is ever interposed, so keep -fPIE's inlining.
+  target_compile_options(apfstar_options INTERFACE -fno-semantic-interposition)
 endif()
 if(APFSTAR_FUZZ)
   # Coverage instrumentation of everything the fuzz targets reach.
@@ -136,6 +156,9 @@ write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/apfstarConfigVersio
 install(FILES ${CMAKE_CURRENT_BINARY_DIR}/apfstarConfig.cmake ${CMAKE_CURRENT_BINARY_DIR}/apfstarConfigVersion.cmake
         DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/apfstar)
 
+if(APFSTAR_PYTHON)
+  add_subdirectory(python)
+endif()
 if(APFSTAR_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)

@@ -68,3 +68,18 @@ if(NOT APFSTAR_SANITIZE)
            ${PROJECT_SOURCE_DIR})
   set_tests_properties(install_package PROPERTIES LABELS install TIMEOUT 900 RUN_SERIAL TRUE)
 endif()
+
+# ---- The Python module (tests/python/test_*.py, pytest; docs/python.md): one ctest test per file,
+# label "python", run by the interpreter the module is built for (Debian's /usr/bin/python3 unless
+# Python3_EXECUTABLE says otherwise) with PYTHONPATH at the built package and APFSTAR_BINARY at the
+# tool they compare with. Not in the sanitizer build (APFSTAR_PYTHON is off there: an ASan-built
+# extension cannot load into an uninstrumented interpreter).
+if(APFSTAR_PYTHON)
+  file(GLOB APFSTAR_PYTHON_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/python/test_*.py)
+  foreach(src ${APFSTAR_PYTHON_TESTS})
+    get_filename_component(name ${src} NAME_WE)
+    add_test(NAME python_${name} COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider ${src})
+    set_tests_properties(python_${name} PROPERTIES LABELS python TIMEOUT 300
+      ENVIRONMENT "PYTHONPATH=${APFSTAR_PYTHON_PATH};APFSTAR_BINARY=$<TARGET_FILE:apfstar>")
+  endforeach()
+endif()

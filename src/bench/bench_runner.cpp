@@ -27,6 +27,61 @@ std::vector<std::string> bench_planner_names() {
   return names;
 }
 
+BenchRun bench_run(const Problem& p, const PipelineResult& r) {
+  BenchRun run;
+  run.planner = p.settings.name;
+  run.status = r.planner.status;
+  run.time_s = r.planner.planning_time_s;
+  run.iterations = r.planner.iterations;
+  run.waypoints = r.path.size();
+  run.message = r.planner.message;
+  if (!r.path.empty()) {
+    run.target_error_m = (p.model->kinematics().flange_position(r.path.back()) - p.goal_position_m).norm();
+  }
+  if (r.planner.success()) {
+    // The planner's claim, then what the pipeline made of it: both must hold.
+    std::optional<std::string> why = certification_failure(p, r.planner.path);
+    if (why) {
+      why = "the planner's path: " + *why;
+    } else if ((why = certification_failure(p, r.path))) {
+      why = "the final path: " + *why;
+    }
+    if (why) {
+      run.certification_failure = true;
+      run.failure_reason = *why;
+    } else {
+      run.success = true;
+      run.min_clearance_m = r.metrics.min_clearance_m;
+      run.path_length_m = r.metrics.path_length_m;
+      run.joint_path_length_rad = r.metrics.joint_path_length_rad;
+      run.raw_path_length_m = r.raw.path_length_m;
+      run.shortening_time_s = r.times.shortening_s;
+      if (r.trajectory) run.trajectory_duration_s = r.trajectory->trajectory.duration_s();
+    }
+  }
+  return run;
+}
+
+std::vector<std::string> bench_kinds(const std::vector<std::string>& scene_kinds) {
+  // The generator's order first, then the others by name.
+  std::vector<std::string> kinds;
+  for (const SceneKind k : all_scene_kinds()) {
+    if (std::find(scene_kinds.begin(), scene_kinds.end(), to_string(k)) != scene_kinds.end()) {
+      kinds.push_back(to_string(k));
+    }
+  }
+  std::vector<std::string> others;
+  for (const std::string& k : scene_kinds) {
+    if (std::find(kinds.begin(), kinds.end(), k) == kinds.end() &&
+        std::find(others.begin(), others.end(), k) == others.end()) {
+      others.push_back(k);
+    }
+  }
+  std::sort(others.begin(), others.end());
+  kinds.insert(kinds.end(), others.begin(), others.end());
+  return kinds;
+}
+
 BenchReport run_bench(const std::vector<BenchScene>& scenes, const BenchOptions& options) {
   const std::vector<std::string> known = bench_planner_names();
   if (options.planners.empty()) throw InputError("--planners: give at least one planner");
@@ -57,21 +112,7 @@ BenchReport run_bench(const std::vector<BenchScene>& scenes, const BenchOptions&
     report.scene_names.push_back(s.name);
     report.scene_kinds.push_back(s.kind);
   }
-  // Kinds: the generator's order first, then the others by name.
-  for (const SceneKind k : all_scene_kinds()) {
-    if (std::find(report.scene_kinds.begin(), report.scene_kinds.end(), to_string(k)) != report.scene_kinds.end()) {
-      report.kinds.push_back(to_string(k));
-    }
-  }
-  std::vector<std::string> others;
-  for (const std::string& k : report.scene_kinds) {
-    if (std::find(report.kinds.begin(), report.kinds.end(), k) == report.kinds.end() &&
-        std::find(others.begin(), others.end(), k) == others.end()) {
-      others.push_back(k);
-    }
-  }
-  std::sort(others.begin(), others.end());
-  report.kinds.insert(report.kinds.end(), others.begin(), others.end());
+  report.kinds = bench_kinds(report.scene_kinds);
 
   const auto t0 = std::chrono::steady_clock::now();
   const int total = static_cast<int>(scenes.size() * options.planners.size()) * options.repeats;
@@ -84,41 +125,10 @@ BenchReport run_bench(const std::vector<BenchScene>& scenes, const BenchOptions&
       if (options.time_limit_s) p.settings.budget.time_limit_s = *options.time_limit_s;
       for (const auto& [key, value] : options.settings) apply_planner_setting(p.settings, key, value, "--set " + key);
       for (int rep = 0; rep < options.repeats; ++rep) {
-        const PipelineResult r = run_pipeline(p, options.pipeline);
-        BenchRun run;
+        BenchRun run = bench_run(p, run_pipeline(p, options.pipeline));
         run.scene = static_cast<int>(si);
-        run.planner = planner;
         run.repeat = rep;
-        run.status = r.planner.status;
-        run.time_s = r.planner.planning_time_s;
-        run.iterations = r.planner.iterations;
-        run.waypoints = r.path.size();
-        run.message = r.planner.message;
-        if (!r.path.empty()) {
-          run.target_error_m = (p.model->kinematics().flange_position(r.path.back()) - p.goal_position_m).norm();
-        }
-        if (r.planner.success()) {
-          // The planner's claim, then what the pipeline made of it: both must hold.
-          std::optional<std::string> why = certification_failure(p, r.planner.path);
-          if (why) {
-            why = "the planner's path: " + *why;
-          } else if ((why = certification_failure(p, r.path))) {
-            why = "the final path: " + *why;
-          }
-          if (why) {
-            run.certification_failure = true;
-            run.failure_reason = *why;
-            ++report.certification_failures;
-          } else {
-            run.success = true;
-            run.min_clearance_m = r.metrics.min_clearance_m;
-            run.path_length_m = r.metrics.path_length_m;
-            run.joint_path_length_rad = r.metrics.joint_path_length_rad;
-            run.raw_path_length_m = r.raw.path_length_m;
-            run.shortening_time_s = r.times.shortening_s;
-            if (r.trajectory) run.trajectory_duration_s = r.trajectory->trajectory.duration_s();
-          }
-        }
+        if (run.certification_failure) ++report.certification_failures;
         report.runs.push_back(std::move(run));
         ++done;
         if (options.progress) options.progress({done, total, &scene, &report.runs.back()});

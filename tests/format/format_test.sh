@@ -12,7 +12,7 @@ fi
 if git rev-parse --is-inside-work-tree >/dev/null 2>&1; then
   mapfile -t files < <(git ls-files -- '*.cpp' '*.hpp')
 else
-  mapfile -t files < <(find src include apps bench tests fuzz examples \( -name '*.cpp' -o -name '*.hpp' \))
+  mapfile -t files < <(find src include apps bench tests fuzz examples python \( -name '*.cpp' -o -name '*.hpp' \))
 fi
 bad=()
 for f in "${files[@]}"; do

@@ -26,4 +26,21 @@ cmake --build "$work/consumer" -j2 >/dev/null
 out="$("$work/consumer/plan_experiment_2" "$prefix/share/apfstar/scenarios/paper-experiment-2.yaml")"
 echo "$out"
 grep -q "certified collision-free: yes" <<<"$out" || { echo "install_test: the consumer's path is not certified" >&2; exit 1; }
+# The Python module, when the build has it: installed where the prefix's python3 finds it
+# (PREFIX/lib/python3.X/dist-packages for Debian's; docs/python.md), imported from elsewhere, with
+# its data from PREFIX/share/apfstar.
+if [ -d "$build/python/apfstar" ]; then
+  python="$(sed -n 's/^Python3_EXECUTABLE:FILEPATH=//p' "$build/CMakeCache.txt")"
+  site="$(sed -n 's/^APFSTAR_PYTHON_INSTALL_DIR:STRING=//p' "$build/CMakeCache.txt")"
+  [ -e "$prefix/$site/apfstar/__init__.py" ] && [ -e "$prefix/$site/apfstar/__init__.pyi" ] ||
+    { echo "install_test: the Python package was not installed in $prefix/$site" >&2; exit 1; }
+  out="$(PYTHONPATH="$prefix/$site" "$python" "$src/examples/python/plan_experiment_2.py")"
+  echo "$out" | head -3
+  grep -q "certified collision-free: yes" <<<"$out" || { echo "install_test: the Python example's path is not certified" >&2; exit 1; }
+  PYTHONPATH="$prefix/$site" "$python" -c "
+import apfstar, sys
+assert apfstar.__file__.startswith('$prefix/'), apfstar.__file__
+assert apfstar.data_path('scenarios/paper-experiment-2.yaml').startswith('$prefix/share/apfstar/'), apfstar.data_path('scenarios')
+" || { echo "install_test: the installed module is not the one imported, or its data is not the prefix's" >&2; exit 1; }
+fi
 echo "install_test: ok"

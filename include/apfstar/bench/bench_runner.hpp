@@ -62,6 +62,16 @@ struct BenchOptions {
   PipelineOptions pipeline;
 };
 
+/// The record of one run: `result` is run_pipeline(problem) (scene and repeat are left to the
+/// caller, the planner is problem.settings.name). A kReached is re-certified (both the planner's
+/// path and the final path, certification_failure); a failed re-certification is a failure with
+/// its reason. The one definition of a run, for run_bench and the Python module's bench_report.
+[[nodiscard]] BenchRun bench_run(const Problem& problem, const PipelineResult& result);
+
+/// The distinct kinds of `scene_kinds` in display order: the generator's kinds first (in
+/// all_scene_kinds() order), then the others by name.
+[[nodiscard]] std::vector<std::string> bench_kinds(const std::vector<std::string>& scene_kinds);
+
 /// Runs every planner on every scene `repeats` times (scene by scene, the planners in turn, so
 /// machine load affects them alike) and computes the rows and targets. Raises InputError for an
 /// unknown planner or setting, repeats < 1 or a bad time limit.

@@ -1,0 +1,57 @@
+#!/usr/bin/env python3
+"""The Python binding's costs (docs/python.md, "Benchmark"):
+
+1. overhead: apfstar.plan() of the paper's Experiment II from Python against the same plan done
+   entirely in C++ in the same process (apfstar._core._time_pipeline: the same settings, resolving
+   and run_pipeline, timed in C++), as the ratio of their medians;
+2. scaling: plan_many() over 1,000 generated scenes (200 of each kind, seed 1) on two C++ threads
+   against one, as a speedup.
+
+    ./scripts/python.sh bench/python_bench.py [--repeats 30] [--scenes 1000] [--planner apf-astar]
+
+Timings on a shared machine vary; the figures are printed, never asserted.
+"""
+import argparse
+import statistics
+import time
+
+import apfstar
+from apfstar import _core
+
+
+def main() -> None:
+    ap = argparse.ArgumentParser(description="apfstar's Python binding: overhead and plan_many scaling")
+    ap.add_argument("--repeats", type=int, default=30, help="plans of Experiment II on each side (default 30)")
+    ap.add_argument("--scenes", type=int, default=1000, help="generated scenes for plan_many (default 1000)")
+    ap.add_argument("--planner", default="apf-astar")
+    a = ap.parse_args()
+
+    exp2 = apfstar.Scenario.load(apfstar.data_path("scenarios/paper-experiment-2.yaml"))
+    apfstar.plan(exp2, a.planner)  # warm-up (resolves the scenario once, as both sides reuse it)
+    py_s, cpp_s = [], []
+    for _ in range(a.repeats):  # interleaved, so that machine load affects both alike
+        t0 = time.perf_counter()
+        r = apfstar.plan(exp2, a.planner)
+        _ = r.path, r.trajectory.q  # the NumPy results a caller reads
+        py_s.append(time.perf_counter() - t0)
+        cpp_s.append(_core._time_pipeline(exp2, 1, a.planner)[0])
+    py_med, cpp_med = statistics.median(py_s), statistics.median(cpp_s)
+    print(f"Experiment II, {a.planner}, {a.repeats} plans each (median):")
+    print(f"  from Python (plan + path + trajectory arrays): {py_med * 1e3:8.3f} ms")
+    print(f"  in C++ (run_pipeline)                        : {cpp_med * 1e3:8.3f} ms")
+    print(f"  ratio Python / C++: {py_med / cpp_med:.3f} ({(py_med / cpp_med - 1) * 100:+.1f}%)")
+
+    per_kind = max(1, a.scenes // len(apfstar.scene_kinds()))
+    scenes = apfstar.generate_scenes(per_kind, seed=1)
+    times = {}
+    for threads in (1, 2):
+        t0 = time.perf_counter()
+        results = apfstar.plan_many(scenes, threads=threads, planner=a.planner)
+        times[threads] = time.perf_counter() - t0
+        solved = sum(r.success for r in results)
+        print(f"plan_many, {len(scenes)} scenes, {threads} thread(s): {times[threads]:7.2f} s ({solved} solved)")
+    print(f"  speedup 2 threads / 1 thread: {times[1] / times[2]:.2f}x")
+
+
+if __name__ == "__main__":
+    main()
