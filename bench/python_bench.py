@@ -7,11 +7,15 @@
 2. scaling: plan_many() over 1,000 generated scenes (200 of each kind, seed 1) on two C++ threads
    against one, as a speedup.
 
-    ./scripts/python.sh bench/python_bench.py [--repeats 30] [--scenes 1000] [--planner apf-astar]
+    ./scripts/python.sh bench/python_bench.py [--repeats 100] [--scenes 1000] [--planner apf-astar]
+                                              [--set KEY=VALUE ...]
 
-Timings on a shared machine vary; the figures are printed, never asserted.
+Timings on a shared machine vary; the figures are printed, never asserted. Beside each wall time
+the process's CPU time is printed: CPU / wall near the thread count means the threads ran in
+parallel, far below it that other processes had the cores (then the speedup says little).
 """
 import argparse
+import os
 import statistics
 import time
 
@@ -21,10 +25,12 @@ from apfstar import _core
 
 def main() -> None:
     ap = argparse.ArgumentParser(description="apfstar's Python binding: overhead and plan_many scaling")
-    ap.add_argument("--repeats", type=int, default=30, help="plans of Experiment II on each side (default 30)")
+    ap.add_argument("--repeats", type=int, default=100, help="plans of Experiment II on each side (default 100)")
     ap.add_argument("--scenes", type=int, default=1000, help="generated scenes for plan_many (default 1000)")
     ap.add_argument("--planner", default="apf-astar")
+    ap.add_argument("--set", action="append", default=[], metavar="KEY=VALUE", help="planner setting of plan_many")
     a = ap.parse_args()
+    settings = dict(kv.split("=", 1) for kv in a.set)
 
     exp2 = apfstar.Scenario.load(apfstar.data_path("scenarios/paper-experiment-2.yaml"))
     apfstar.plan(exp2, a.planner)  # warm-up (resolves the scenario once, as both sides reuse it)
@@ -39,17 +45,21 @@ def main() -> None:
     print(f"Experiment II, {a.planner}, {a.repeats} plans each (median):")
     print(f"  from Python (plan + path + trajectory arrays): {py_med * 1e3:8.3f} ms")
     print(f"  in C++ (run_pipeline)                        : {cpp_med * 1e3:8.3f} ms")
-    print(f"  ratio Python / C++: {py_med / cpp_med:.3f} ({(py_med / cpp_med - 1) * 100:+.1f}%)")
+    print(f"  ratio Python / C++: {py_med / cpp_med:.3f} ({(py_med / cpp_med - 1) * 100:+.1f}%); "
+          f"of the fastest runs: {min(py_s) / min(cpp_s):.3f}")
 
     per_kind = max(1, a.scenes // len(apfstar.scene_kinds()))
     scenes = apfstar.generate_scenes(per_kind, seed=1)
     times = {}
     for threads in (1, 2):
-        t0 = time.perf_counter()
-        results = apfstar.plan_many(scenes, threads=threads, planner=a.planner)
+        c0, t0 = os.times(), time.perf_counter()
+        results = apfstar.plan_many(scenes, threads=threads, planner=a.planner, **settings)
         times[threads] = time.perf_counter() - t0
+        c1 = os.times()
+        cpu = (c1.user - c0.user) + (c1.system - c0.system)
         solved = sum(r.success for r in results)
-        print(f"plan_many, {len(scenes)} scenes, {threads} thread(s): {times[threads]:7.2f} s ({solved} solved)")
+        print(f"plan_many, {len(scenes)} scenes, {threads} thread(s): {times[threads]:7.2f} s wall, {cpu:7.2f} s CPU "
+              f"(CPU / wall {cpu / times[threads]:.2f}; {solved} solved)")
     print(f"  speedup 2 threads / 1 thread: {times[1] / times[2]:.2f}x")
 
 

@@ -58,6 +58,8 @@ cmake -S . -B build/bench -DCMAKE_BUILD_TYPE=Release && cmake --build build/benc
 # The scene files themselves (to plan or view one): apfstar scenes --count 50 --seed 7 --out scenes
 # The micro-benchmarks:
 ./build/bench/bench/suite_bench
+# The Python binding's overhead and plan_many's 2-thread speedup (figures in docs/python.md):
+./scripts/python.sh bench/python_bench.py
 # This page:
 scripts/bench-docs.sh
 ```

@@ -1,4 +1,8 @@
 find_package(GTest REQUIRED)
+# The test programs are executables: no position-independent code (the Python module's build turns
+# it on for every target), which would also make the precompiled header's object library (-fPIC)
+# differ from the programs that reuse it (-fPIE).
+set(CMAKE_POSITION_INDEPENDENT_CODE OFF)
 include(GoogleTest)
 find_package(fcl QUIET)
 
