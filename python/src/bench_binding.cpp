@@ -45,6 +45,7 @@ BenchReport make_report(const std::vector<ScenarioPtr>& scenarios, const py::lis
   report.machine = machine.is_none() ? machine_text() : machine.cast<std::string>();
   report.wall_time_s = wall_time_s;
   for (const ScenarioPtr& s : scenarios) {
+    if (!s) throw py::type_error("bench_report: a scenario is None");
     report.scene_names.push_back(s->name);
     report.scene_kinds.push_back(s->scenario.kind.empty() ? "unlabelled" : s->scenario.kind);
   }
@@ -58,6 +59,7 @@ BenchReport make_report(const std::vector<ScenarioPtr>& scenarios, const py::lis
     }
     std::vector<std::pair<std::string, int>> repeats;
     for (const ResultPtr& r : runs) {
+      if (!r) throw py::type_error("bench_report: results[" + std::to_string(i) + "] holds None");
       if (r->scenario->scenario.sources.front().text != scenarios[i]->scenario.sources.front().text) {
         throw InputError("bench_report: results[" + std::to_string(i) + "] were planned in " +
                          r->scenario->scenario.file + ", not in scenario " + std::to_string(i) + " (" +

@@ -167,10 +167,10 @@ std::vector<SettingOverride> overrides_of(const py::object& planner, const py::d
     std::string text;
     if (py::isinstance<py::bool_>(v)) {
       text = v.cast<bool>() ? "true" : "false";
-    } else if (py::isinstance<py::int_>(v)) {
-      text = py::str(v);
-    } else if (py::isinstance<py::float_>(v)) {
-      text = py::repr(v);  // the shortest text that reads back exactly
+    } else if (py::isinstance<py::int_>(v) || PyIndex_Check(v.ptr())) {  // int, numpy integers
+      text = py::str(py::int_(py::reinterpret_borrow<py::object>(v)));
+    } else if (py::isinstance<py::float_>(v) || py::hasattr(v, "__float__")) {  // float, numpy floats
+      text = py::repr(py::float_(py::reinterpret_borrow<py::object>(v)));  // the shortest text that reads back exactly
     } else if (py::isinstance<py::str>(v)) {
       text = v.cast<std::string>();
     } else {

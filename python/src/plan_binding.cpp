@@ -253,6 +253,7 @@ py::tuple result_state(const py::object& self) {
 ResultPtr result_from_state(const py::tuple& st) {
   if (st.size() != 13) throw py::value_error("Result: not a pickled apfstar result");
   auto scenario = st[0].cast<ScenarioPtr>();
+  if (!scenario) throw py::value_error("Result: not a pickled apfstar result (no scenario)");
   std::vector<SettingOverride> overrides;
   for (const auto& o : st[1].cast<py::list>()) {
     const auto kv = o.cast<py::tuple>();
@@ -484,7 +485,8 @@ void register_plan(py::module_& m) {
   m.def(
       "planners", [] { return planner_names(); },
       "The planner names plan() accepts: ours (apf-astar, apf, apf-joint, astar), then OMPL's baselines.");
-  m.def("plan", &plan_one, py::arg("scenario"), py::arg("planner") = py::none(), py::kw_only(), py::arg("raw") = false,
+  m.def("plan", &plan_one, py::arg("scenario").none(false), py::arg("planner") = py::none(), py::kw_only(),
+        py::arg("raw") = false,
         "Plans `scenario` exactly as `apfstar plan` does (run_pipeline: plan, certify, shorten and smooth, time) and "
         "returns a Result. `planner`: a name of planners() (default: the scenario's planner.name, else apf-astar). "
         "Keywords: any planner setting by its flat key (docs/file-formats.md; `--set KEY=VALUE`), e.g. seed=3, "
@@ -497,13 +499,13 @@ void register_plan(py::module_& m) {
         "released; returns the Results in the order of `scenarios`, each identical to plan()'s for the same "
         "settings (the planners are deterministic for a seed, a time budget aside). Every scenario is resolved "
         "and every setting checked before any planning (ValueError).");
-  m.def("export", &export_of, py::arg("result"), py::arg("format"), py::arg("zone") = "auto",
+  m.def("export", &export_of, py::arg("result").none(false), py::arg("format"), py::arg("zone") = "auto",
         "The text `apfstar export` writes for a successful result: format 'rapid' (an ABB RAPID module, "
         "program.mod; `zone`: auto, fine or z0..z200), 'trajectory-csv' (t, q1..q6, v1..v6, a1..a6 in s, rad, "
         "rad/s, rad/s^2) or 'trajectory-json' (ROS trajectory_msgs/JointTrajectory). docs/trajectories.md. "
         "ValueError for an unknown format or zone, or a result without a trajectory.");
-  m.def("view", &view_of, py::arg("scenario"), py::arg("results") = py::none(), py::arg("path") = "view.html",
-        py::arg("title") = "",
+  m.def("view", &view_of, py::arg("scenario").none(false), py::arg("results") = py::none(),
+        py::arg("path") = "view.html", py::arg("title") = "",
         "Writes the self-contained 3D page (docs/viewer.md) of `scenario` and `results` (a Result, an (N, 6) path "
         "in radians, or a list of them; each Result must come from this scenario; a bare path is judged as "
         "`apfstar view` judges a path.csv) to `path`, and returns `path`.");
@@ -524,7 +526,7 @@ void register_plan(py::module_& m) {
         }
         return seconds;
       },
-      py::arg("scenario"), py::arg("repeats"), py::arg("planner") = py::none(),
+      py::arg("scenario").none(false), py::arg("repeats"), py::arg("planner") = py::none(),
       "Benchmark helper: wall seconds of each of `repeats` plans of `scenario` done entirely in C++.");
 }
 

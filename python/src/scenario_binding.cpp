@@ -150,8 +150,17 @@ void register_scenario(py::module_& m) {
           "from_dict",
           [](const py::dict& d, const std::string& name) {
             // The file format's keys, read by the file reader: the dict as JSON text (a YAML subset).
-            const std::string text =
-                py::module_::import("json").attr("dumps")(d, py::arg("indent") = 2).cast<std::string>();
+            // NumPy arrays and scalars become lists and numbers (tolist); anything else JSON cannot
+            // write is a TypeError naming its type.
+            const py::cpp_function plain([](const py::object& o) -> py::object {
+              if (py::hasattr(o, "tolist")) return o.attr("tolist")();
+              throw py::type_error("Scenario.from_dict: a value of type " +
+                                   std::string(py::str(py::type::of(o).attr("__name__"))) +
+                                   " (expected dicts, lists, numbers and strings)");
+            });
+            const std::string text = py::module_::import("json")
+                                         .attr("dumps")(d, py::arg("indent") = 2, py::arg("default") = plain)
+                                         .cast<std::string>();
             return make(parse_scenario_text(text, name), name);
           },
           py::arg("d"), py::arg("name") = "<dict>",

@@ -167,3 +167,65 @@ def test_generated_scenes_are_the_files_of_apfstar_scenes(tmp_path):
     with pytest.raises(ValueError, match="--kind: unknown kind 'spiral'"):
         apfstar.generate_scenes(1, kinds="spiral")
     assert apfstar.scene_kinds() == ["open", "trap", "near-goal", "narrow", "clutter"]
+
+
+def test_numpy_values_in_dicts_and_settings(experiment_2):
+    d = dict(EXP2_DICT, obstacles=[{"center": np.array([0.38, 0.2, 0.4]), "radius": np.float64(0.10)},
+                                   {"center": [0.4, -0.2, 0.4], "radius": 0.13}])
+    s = apfstar.Scenario.from_dict(d)
+    np.testing.assert_array_equal(s.obstacles, experiment_2.obstacles)
+    r = apfstar.plan(s, max_iterations=np.int64(3000), step_deg=np.float32(2.0))
+    assert r.success
+    with pytest.raises(TypeError, match="a value of type object"):
+        apfstar.Scenario.from_dict(dict(EXP2_DICT, description=object()))
+
+
+@pytest.mark.parametrize(
+    "call",
+    [
+        lambda s: s.clearance(np.zeros((2, 3))),
+        lambda s: s.clearance(np.zeros((2, 6, 1))),
+        lambda s: s.clearance([[np.inf] * 6]),
+        lambda s: s.clearance(None),  # NumPy reads None as a 0-d array
+        lambda s: s.check_path(np.zeros((0, 6))),
+        lambda s: s.check_path([1, 2, 3, 4, 5, 6]),
+        lambda s: s.robot.ik(np.full((4, 4), np.nan)),
+        lambda s: s.robot.ik_position([1.0, 2.0]),
+        lambda s: s.robot.ik(np.eye(4), reference=np.zeros(7)),
+        lambda s: apfstar.plan(s, time_limit_s=-1.0),
+        lambda s: apfstar.plan(s, speed_scale=2),
+        lambda s: apfstar.view(s, [np.zeros((2, 6))], "v.html"),  # does not start at the start
+        lambda s: apfstar.view(s, None, ""),
+        lambda s: apfstar.view(s, [3], "v.html"),
+        lambda s: apfstar.bench_report([s], []),
+        lambda s: apfstar.generate_scenes(0),
+        lambda s: apfstar.Scenario.from_text("start: [", "broken.yaml"),
+        lambda s: apfstar.Robot.load(""),
+    ],
+)
+def test_bad_calls_raise_value_errors(experiment_2, call, tmp_path, monkeypatch):
+    monkeypatch.chdir(tmp_path)
+    with pytest.raises(ValueError):
+        call(experiment_2)
+
+
+@pytest.mark.parametrize(
+    "call",
+    [
+        lambda s: s.clearance("q"),
+        lambda s: apfstar.plan(None),
+        lambda s: apfstar.export(None, "rapid"),
+        lambda s: apfstar.view(None),
+        lambda s: apfstar.bench_report([None], [[]]),
+        lambda s: apfstar.bench_report([s], [[None]]),
+        lambda s: apfstar.plan("scenario.yaml"),
+        lambda s: apfstar.plan_many([s, None]),
+        lambda s: apfstar.plan(s, planner=3),
+        lambda s: apfstar.export(s, "rapid"),
+        lambda s: apfstar.Scenario.from_dict([1, 2]),
+    ],
+)
+def test_wrong_types_raise_type_errors(experiment_2, call, tmp_path, monkeypatch):
+    monkeypatch.chdir(tmp_path)
+    with pytest.raises(TypeError):
+        call(experiment_2)
