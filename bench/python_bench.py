@@ -26,7 +26,7 @@ from apfstar import _core
 def main() -> None:
     ap = argparse.ArgumentParser(description="apfstar's Python binding: overhead and plan_many scaling")
     ap.add_argument("--repeats", type=int, default=100, help="plans of Experiment II on each side (default 100)")
-    ap.add_argument("--scenes", type=int, default=1000, help="generated scenes for plan_many (default 1000)")
+    ap.add_argument("--scenes", type=int, default=1000, help="generated scenes for plan_many (default 1000; 0: the overhead only)")
     ap.add_argument("--planner", default="apf-astar")
     ap.add_argument("--set", action="append", default=[], metavar="KEY=VALUE", help="planner setting of plan_many")
     a = ap.parse_args()
@@ -34,19 +34,25 @@ def main() -> None:
 
     exp2 = apfstar.Scenario.load(apfstar.data_path("scenarios/paper-experiment-2.yaml"))
     apfstar.plan(exp2, a.planner)  # warm-up (resolves the scenario once, as both sides reuse it)
-    py_s, cpp_s = [], []
-    for _ in range(a.repeats):  # interleaved, so that machine load affects both alike
+    py_s, full_s, cpp_s = [], [], []
+    for _ in range(a.repeats):  # interleaved, so that machine load affects all alike
+        t0 = time.perf_counter()
+        apfstar.plan(exp2, a.planner)
+        py_s.append(time.perf_counter() - t0)
         t0 = time.perf_counter()
         r = apfstar.plan(exp2, a.planner)
-        _ = r.path, r.trajectory.q  # the NumPy results a caller reads
-        py_s.append(time.perf_counter() - t0)
+        _ = r.path, r.raw_path, r.trajectory.q  # and the NumPy results a caller reads (the
+        full_s.append(time.perf_counter() - t0)  # trajectory is sampled at 250 Hz on first use)
         cpp_s.append(_core._time_pipeline(exp2, 1, a.planner)[0])
-    py_med, cpp_med = statistics.median(py_s), statistics.median(cpp_s)
-    print(f"Experiment II, {a.planner}, {a.repeats} plans each (median):")
-    print(f"  from Python (plan + path + trajectory arrays): {py_med * 1e3:8.3f} ms")
+    cpp_med = statistics.median(cpp_s)
+    print(f"Experiment II, {a.planner}, {a.repeats} plans each (median; ratio to C++, and of the fastest runs):")
     print(f"  in C++ (run_pipeline)                        : {cpp_med * 1e3:8.3f} ms")
-    print(f"  ratio Python / C++: {py_med / cpp_med:.3f} ({(py_med / cpp_med - 1) * 100:+.1f}%); "
-          f"of the fastest runs: {min(py_s) / min(cpp_s):.3f}")
+    for label, xs in (("from Python: plan()", py_s), ("from Python: plan() + path, trajectory arrays", full_s)):
+        med = statistics.median(xs)
+        print(f"  {label:45s}: {med * 1e3:8.3f} ms  ratio {med / cpp_med:.3f} ({(med / cpp_med - 1) * 100:+.1f}%), "
+              f"fastest {min(xs) / min(cpp_s):.3f}")
+    if a.scenes <= 0:
+        return
 
     per_kind = max(1, a.scenes // len(apfstar.scene_kinds()))
     scenes = apfstar.generate_scenes(per_kind, seed=1)
