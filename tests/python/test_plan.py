@@ -163,3 +163,16 @@ def test_settings_reach_the_planner(experiment_2):
     fast = apfstar.plan(experiment_2, speed_scale=0.25)
     # Half the speed scale: the same path played twice as slowly.
     assert slow.trajectory.duration_s == pytest.approx(2 * fast.trajectory.duration_s, rel=1e-9)
+
+
+def test_the_report_is_one_the_command_line_reads(experiment_2_result, tmp_path):
+    report = tmp_path / "report.json"
+    report.write_text(experiment_2_result.report())
+    # apfstar export recomputes the trajectory from the report's path and timing settings.
+    ref = cli("export", report, "--format", "trajectory-csv", "--out", "-", expect=0).stdout
+    assert ref == apfstar.export(experiment_2_result, "trajectory-csv")
+    checked = json.loads(cli("check", report, "--path", report, "--json", expect=0).stdout)
+    assert checked["collision_free"] and checked["reaches_goal"]
+    # A report stands for its scenario (embedded), in Python as on the command line.
+    again = apfstar.plan(apfstar.Scenario.load(str(report)))
+    np.testing.assert_array_equal(again.path, experiment_2_result.path)
