@@ -8,9 +8,18 @@
 if(NOT DEFINED Python3_EXECUTABLE AND EXISTS /usr/bin/python3)
   set(Python3_EXECUTABLE /usr/bin/python3 CACHE FILEPATH "The Python interpreter the module is built for")
 endif()
-find_package(Python3 3.9 REQUIRED COMPONENTS Interpreter Development.Module)
+# Without the interpreter's headers or pybind11 the rest still builds (as without the viewer's
+# node modules), and says what is missing.
+find_package(Python3 3.9 COMPONENTS Interpreter Development.Module)
 set(PYBIND11_FINDPYTHON ON)
-find_package(pybind11 2.6 CONFIG REQUIRED)
+if(Python3_FOUND)
+  find_package(pybind11 2.6 CONFIG QUIET)
+endif()
+if(NOT Python3_FOUND OR NOT pybind11_FOUND)
+  message(WARNING "\n*** apfstar's Python module NOT built: python3-dev or pybind11-dev missing for "
+                  "${Python3_EXECUTABLE}.\n*** Fix: ./scripts/setup.sh, then configure again (or -DAPFSTAR_PYTHON=OFF).\n")
+  return()
+endif()
 
 # No link-time optimization (pybind11's default in Release): the library it links is not built
 # with it, and an LTO link of the module costs a minute of a 2-core machine for nothing.

@@ -78,7 +78,7 @@ endif()
 # Python3_EXECUTABLE says otherwise) with PYTHONPATH at the built package and APFSTAR_BINARY at the
 # tool they compare with. Not in the sanitizer build (APFSTAR_PYTHON is off there: an ASan-built
 # extension cannot load into an uninstrumented interpreter).
-if(APFSTAR_PYTHON)
+if(TARGET apfstar_python)
   file(GLOB APFSTAR_PYTHON_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/python/test_*.py)
   foreach(src ${APFSTAR_PYTHON_TESTS})
     get_filename_component(name ${src} NAME_WE)
