@@ -515,6 +515,7 @@ void register_plan(py::module_& m) {
         // The C++ side of the binding's overhead benchmark (bench/python_bench.py): the same call as
         // plan(), timed in C++, `repeats` times.
         const std::vector<SettingOverride> overrides = overrides_of(planner, settings);
+        (void)problem_with(*scenario, overrides);  // resolved (and checked) with the GIL held
         std::vector<double> seconds;
         py::gil_scoped_release release;
         for (int i = 0; i < repeats; ++i) {
