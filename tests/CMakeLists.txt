@@ -1,4 +1,8 @@
 find_package(GTest REQUIRED)
+# The test programs are executables: no position-independent code (the Python module's build turns
+# it on for every target), which would also make the precompiled header's object library (-fPIC)
+# differ from the programs that reuse it (-fPIE).
+set(CMAKE_POSITION_INDEPENDENT_CODE OFF)
 include(GoogleTest)
 find_package(fcl QUIET)
 
@@ -67,4 +71,19 @@ if(NOT APFSTAR_SANITIZE)
   add_test(NAME install_package COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/install/install_test.sh ${PROJECT_BINARY_DIR}
            ${PROJECT_SOURCE_DIR})
   set_tests_properties(install_package PROPERTIES LABELS install TIMEOUT 900 RUN_SERIAL TRUE)
+endif()
+
+# ---- The Python module (tests/python/test_*.py, pytest; docs/python.md): one ctest test per file,
+# label "python", run by the interpreter the module is built for (Debian's /usr/bin/python3 unless
+# Python3_EXECUTABLE says otherwise) with PYTHONPATH at the built package and APFSTAR_BINARY at the
+# tool they compare with. Not in the sanitizer build (APFSTAR_PYTHON is off there: an ASan-built
+# extension cannot load into an uninstrumented interpreter).
+if(TARGET apfstar_python)
+  file(GLOB APFSTAR_PYTHON_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/python/test_*.py)
+  foreach(src ${APFSTAR_PYTHON_TESTS})
+    get_filename_component(name ${src} NAME_WE)
+    add_test(NAME python_${name} COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider ${src})
+    set_tests_properties(python_${name} PROPERTIES LABELS python TIMEOUT 300
+      ENVIRONMENT "PYTHONPATH=${APFSTAR_PYTHON_PATH};APFSTAR_BINARY=$<TARGET_FILE:apfstar>")
+  endforeach()
 endif()
