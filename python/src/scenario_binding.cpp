@@ -190,9 +190,13 @@ void register_scenario(py::module_& m) {
       .def_property_readonly(
           "obstacles",
           [](const ScenarioHandle& h) {
-            py::array_t<double> out({static_cast<py::ssize_t>(h.scenario.obstacles.size()), py::ssize_t{4}});
+            std::vector<Sphere> spheres;
+            for (const Obstacle& o : h.scenario.obstacles) {
+              if (const auto* s = std::get_if<Sphere>(&o.shape)) spheres.push_back(*s);
+            }
+            py::array_t<double> out({static_cast<py::ssize_t>(spheres.size()), py::ssize_t{4}});
             double* d = out.mutable_data();
-            for (const Sphere& s : h.scenario.obstacles) {
+            for (const Sphere& s : spheres) {
               *d++ = s.center_m.x();
               *d++ = s.center_m.y();
               *d++ = s.center_m.z();
@@ -200,8 +204,9 @@ void register_scenario(py::module_& m) {
             }
             return out;
           },
-          "Obstacle spheres, shape (n, 4): centre x, y, z and radius (m); boxes and point sets as their bounding "
-          "spheres.")
+          "The sphere obstacles, shape (n, 4): centre x, y, z and radius (m); boxes and point sets as their "
+          "bounding spheres. (The exact cell shapes, cuboids, cylinders, capsules, planes and meshes, are planned "
+          "and checked with the scenario but not listed here yet.)")
       .def_property_readonly(
           "tool",
           [](const ScenarioHandle& h) -> py::object {
