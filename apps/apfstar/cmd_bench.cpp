@@ -61,21 +61,6 @@ std::vector<std::string> parse_planner_list(const std::string& text) {
   return out;
 }
 
-/// "AMD EPYC, 2 hardware threads" from /proc/cpuinfo (Linux), else the thread count alone.
-std::string machine_text() {
-  std::ifstream in("/proc/cpuinfo");
-  std::string line, model;
-  while (std::getline(in, line)) {
-    if (line.rfind("model name", 0) == 0) {
-      model = line.substr(line.find(':') + 1);
-      model.erase(0, model.find_first_not_of(' '));
-      break;
-    }
-  }
-  const unsigned threads = std::thread::hardware_concurrency();
-  return (model.empty() ? std::string("unknown CPU") : model) + ", " + std::to_string(threads) + " hardware threads";
-}
-
 /// A bar redrawn in place on a terminal; on a pipe or file, one line per 10%.
 void print_progress(const BenchProgress& p) {
   static const bool tty = isatty(STDERR_FILENO) != 0;
@@ -154,7 +139,7 @@ int run(const Options& o) {
   if (!o.quiet) bench.progress = print_progress;
   BenchReport report = run_bench(scenes, bench);
   report.source = source;
-  report.machine = machine_text();
+  report.machine = machine_description();
   const std::string md = bench_markdown(report);
   write_file_atomically(o.out + "/bench.md", md);
   write_file_atomically(o.out + "/bench.csv", bench_csv(report));

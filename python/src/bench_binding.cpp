@@ -42,7 +42,7 @@ BenchReport make_report(const std::vector<ScenarioPtr>& scenarios, const py::lis
   }
   BenchReport report;
   report.source = source;
-  report.machine = machine.is_none() ? machine_text() : machine.cast<std::string>();
+  report.machine = machine.is_none() ? machine_description() : machine.cast<std::string>();
   report.wall_time_s = wall_time_s;
   for (const ScenarioPtr& s : scenarios) {
     if (!s) throw py::type_error("bench_report: a scenario is None");

@@ -93,9 +93,6 @@ using ResultPtr = std::shared_ptr<ResultHandle>;
 /// the trajectory size check included).
 [[nodiscard]] Problem problem_with(const ScenarioHandle& scenario, const std::vector<SettingOverride>& overrides);
 
-/// The bench's "model name, N hardware threads".
-[[nodiscard]] std::string machine_text();
-
 void register_robot(py::module_& m);
 void register_scenario(py::module_& m);
 void register_plan(py::module_& m);

@@ -195,20 +195,6 @@ Problem problem_with(const ScenarioHandle& scenario, const std::vector<SettingOv
   return p;
 }
 
-std::string machine_text() {
-  std::ifstream in("/proc/cpuinfo");
-  std::string line, model;
-  while (std::getline(in, line)) {
-    if (line.rfind("model name", 0) == 0) {
-      model = line.substr(line.find(':') + 1);
-      model.erase(0, model.find_first_not_of(' '));
-      break;
-    }
-  }
-  const unsigned threads = std::thread::hardware_concurrency();
-  return (model.empty() ? std::string("unknown CPU") : model) + ", " + std::to_string(threads) + " hardware threads";
-}
-
 }  // namespace apfstar::python
 
 namespace py = pybind11;

@@ -2,6 +2,9 @@
 
 #include <algorithm>
 #include <chrono>
+#include <fstream>
+#include <string>
+#include <thread>
 
 #include "apfstar/baselines/ompl_planner.hpp"
 #include "apfstar/core/error.hpp"
@@ -138,6 +141,20 @@ BenchReport run_bench(const std::vector<BenchScene>& scenes, const BenchOptions&
   report.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   summarize_bench(report);
   return report;
+}
+
+std::string machine_description() {
+  std::ifstream in("/proc/cpuinfo");
+  std::string line, model;
+  while (std::getline(in, line)) {
+    if (line.rfind("model name", 0) == 0) {
+      model = line.substr(line.find(':') + 1);
+      model.erase(0, model.find_first_not_of(' '));
+      break;
+    }
+  }
+  const unsigned threads = std::thread::hardware_concurrency();
+  return (model.empty() ? std::string("unknown CPU") : model) + ", " + std::to_string(threads) + " hardware threads";
 }
 
 }  // namespace apfstar

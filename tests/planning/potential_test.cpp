@@ -34,7 +34,10 @@ struct NearScene {
   Joints goal;
 };
 
-NearScene near_scene(std::mt19937_64& rng, double lo, double hi) {
+/// A random free configuration with 1-4 obstacles, each made by place(rng, capsule, point, dir, k)
+/// near a random point of a random link capsule (k counts the obstacles).
+template <class Place>
+NearScene near_scene_with(std::mt19937_64& rng, double lo, const Place& place) {
   const Robot robot = irb120();
   const CollisionModel bare(robot, {});
   for (;;) {
@@ -43,20 +46,28 @@ NearScene near_scene(std::mt19937_64& rng, double lo, double hi) {
     if (!(bare.clearance_m(q) > lo)) continue;
     LinkGeometry g;
     bare.geometry(q, g);
-    std::vector<Sphere> spheres;
+    std::vector<Obstacle> cell;
     const int n = std::uniform_int_distribution<int>(1, 4)(rng);
     for (int k = 0; k < n; ++k) {
       const Capsule& c = g.capsules[std::uniform_int_distribution<int>(0, 2)(rng)];
       const Vec3 p = c.a_m + test::uniform(rng, 0.0, 1.0) * (c.b_m - c.a_m);
       Vec3 dir(test::uniform(rng, -1, 1), test::uniform(rng, -1, 1), test::uniform(rng, -1, 1));
       dir.normalize();
-      const double r = test::uniform(rng, 0.03, 0.15);
-      spheres.push_back({p + dir * (c.radius_m + r + test::uniform(rng, lo, hi)), r});
+      cell.push_back(place(rng, c, p, dir, k));
     }
-    auto model = std::make_shared<CollisionModel>(robot, spheres);
+    auto model = std::make_shared<CollisionModel>(robot, cell);
     if (!(model->clearance_m(q) > lo * 0.5)) continue;
     return {model, q, goal};
   }
+}
+
+NearScene near_scene(std::mt19937_64& rng, double lo, double hi) {
+  return near_scene_with(rng, lo, [&](std::mt19937_64& r, const Capsule& c, const Vec3& p, const Vec3& dir, int) {
+    Obstacle o;
+    const double radius = test::uniform(r, 0.03, 0.15);
+    o.shape = Sphere{p + dir * (c.radius_m + radius + test::uniform(r, lo, hi)), radius};
+    return o;
+  });
 }
 
 TEST(JointPotential, GradientMatchesCentralFiniteDifferencesNearObstacles) {
@@ -90,50 +101,33 @@ TEST(JointPotential, GradientMatchesCentralFiniteDifferencesNearObstacles) {
 /// Like near_scene, with a cuboid, a cylinder, a capsule or a half-space in place of each sphere
 /// (the repulsion's gradient through the cell kernels' closest points and normals).
 NearScene near_cell_scene(std::mt19937_64& rng, double lo, double hi) {
-  const Robot robot = irb120();
-  const CollisionModel bare(robot, {});
-  for (;;) {
-    const Joints q = test::random_joints(robot, rng);
-    const Joints goal = test::random_joints(robot, rng);
-    if (!(bare.clearance_m(q) > lo)) continue;
-    LinkGeometry g;
-    bare.geometry(q, g);
-    std::vector<Obstacle> cell;
-    const int n = std::uniform_int_distribution<int>(1, 4)(rng);
-    for (int k = 0; k < n; ++k) {
-      const Capsule& c = g.capsules[std::uniform_int_distribution<int>(0, 2)(rng)];
-      const Vec3 p = c.a_m + test::uniform(rng, 0.0, 1.0) * (c.b_m - c.a_m);
-      Vec3 dir(test::uniform(rng, -1, 1), test::uniform(rng, -1, 1), test::uniform(rng, -1, 1));
-      dir.normalize();
-      const double gap = c.radius_m + test::uniform(rng, lo, hi);
-      const double h = test::uniform(rng, 0.03, 0.15);
-      switch (k % 4) {
-        case 0:  // a box whose nearest face faces the link
-          cell.push_back({Cuboid::from_quaternion(p + dir * (gap + h), Vec3(2 * h, 2 * h, 2 * h),
-                                                  Eigen::Quaterniond::FromTwoVectors(Vec3::UnitX(), dir)),
-                          ""});
-          break;
-        case 1: {  // a cylinder across dir
-          const Vec3 across = dir.cross(Vec3::UnitZ()).normalized();
-          const Vec3 centre = p + dir * (gap + h);
-          cell.push_back({Cylinder{centre - 0.2 * across, centre + 0.2 * across, h}, ""});
-          break;
-        }
-        case 2: {
-          const Vec3 across = dir.cross(Vec3::UnitY()).normalized();
-          const Vec3 centre = p + dir * (gap + h);
-          cell.push_back({Capsule{centre - 0.1 * across, centre + 0.1 * across, h}, ""});
-          break;
-        }
-        default:
-          cell.push_back({HalfSpace{p + dir * gap, -dir}, ""});
-          break;
+  return near_scene_with(rng, lo, [&](std::mt19937_64& r, const Capsule& c, const Vec3& p, const Vec3& dir, int k) {
+    const double gap = c.radius_m + test::uniform(r, lo, hi);
+    const double h = test::uniform(r, 0.03, 0.15);
+    Obstacle o;
+    switch (k % 4) {
+      case 0:  // a box whose nearest face faces the link
+        o.shape = Cuboid::from_quaternion(p + dir * (gap + h), Vec3(2 * h, 2 * h, 2 * h),
+                                          Eigen::Quaterniond::FromTwoVectors(Vec3::UnitX(), dir));
+        break;
+      case 1: {  // a cylinder across dir
+        const Vec3 across = dir.cross(Vec3::UnitZ()).normalized();
+        const Vec3 centre = p + dir * (gap + h);
+        o.shape = Cylinder{centre - 0.2 * across, centre + 0.2 * across, h};
+        break;
       }
+      case 2: {
+        const Vec3 across = dir.cross(Vec3::UnitY()).normalized();
+        const Vec3 centre = p + dir * (gap + h);
+        o.shape = Capsule{centre - 0.1 * across, centre + 0.1 * across, h};
+        break;
+      }
+      default:
+        o.shape = HalfSpace{p + dir * gap, -dir};
+        break;
     }
-    auto model = std::make_shared<CollisionModel>(robot, cell);
-    if (!(model->clearance_m(q) > lo * 0.5)) continue;
-    return {model, q, goal};
-  }
+    return o;
+  });
 }
 
 TEST(JointPotential, GradientMatchesCentralFiniteDifferencesNearCellShapes) {

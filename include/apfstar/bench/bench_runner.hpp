@@ -77,4 +77,8 @@ struct BenchOptions {
 /// unknown planner or setting, repeats < 1 or a bad time limit.
 [[nodiscard]] BenchReport run_bench(const std::vector<BenchScene>& scenes, const BenchOptions& options);
 
+/// "AMD EPYC 7B13, 2 hardware threads" from /proc/cpuinfo (Linux), else the thread count alone:
+/// the machine a bench report was measured on.
+[[nodiscard]] std::string machine_description();
+
 }  // namespace apfstar
