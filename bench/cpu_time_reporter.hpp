@@ -38,4 +38,17 @@ class CpuTimeReporter : public benchmark::ConsoleReporter {
   std::map<std::string, double> cpu_s_;
 };
 
+/// The main() of a benchmark program that prints ratios: runs the benchmarks the command line
+/// selects through a CpuTimeReporter, then summary(reporter). Exit 1 on unknown arguments.
+template <class Summary>
+int run_and_summarize(int argc, char** argv, Summary&& summary) {
+  benchmark::Initialize(&argc, argv);
+  if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
+  CpuTimeReporter reporter;
+  benchmark::RunSpecifiedBenchmarks(&reporter);
+  summary(reporter);
+  benchmark::Shutdown();
+  return 0;
+}
+
 }  // namespace apfstar::bench

@@ -155,12 +155,4 @@ void print_summary(const apfstar::bench::CpuTimeReporter& reporter) {
 
 }  // namespace
 
-int main(int argc, char** argv) {
-  benchmark::Initialize(&argc, argv);
-  if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
-  apfstar::bench::CpuTimeReporter reporter;
-  benchmark::RunSpecifiedBenchmarks(&reporter);
-  print_summary(reporter);
-  benchmark::Shutdown();
-  return 0;
-}
+int main(int argc, char** argv) { return apfstar::bench::run_and_summarize(argc, argv, print_summary); }
