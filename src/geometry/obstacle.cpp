@@ -53,6 +53,33 @@ std::optional<Sphere> enclosing_sphere(const ObstacleShape& shape) noexcept {
                     shape);
 }
 
+ObstacleShape moved(const ObstacleShape& shape, const Mat3& rotation, const Vec3& translation_m) {
+  const auto point = [&](const Vec3& p) -> Vec3 { return rotation * p + translation_m; };
+  return std::visit(Overloaded{
+                        [&](const Sphere& s) -> ObstacleShape {
+                          return Sphere{point(s.center_m), s.radius_m};
+                        },
+                        [&](const Cuboid& b) -> ObstacleShape {
+                          return Cuboid{point(b.center_m), b.half_size_m, rotation * b.rotation};
+                        },
+                        [&](const Cylinder& c) -> ObstacleShape {
+                          return Cylinder{point(c.from_m), point(c.to_m), c.radius_m};
+                        },
+                        [&](const Capsule& c) -> ObstacleShape {
+                          return Capsule{point(c.a_m), point(c.b_m), c.radius_m};
+                        },
+                        [&](const HalfSpace& h) -> ObstacleShape {
+                          return HalfSpace{point(h.point_m), rotation * h.normal};
+                        },
+                        [&](const MeshShape& m) -> ObstacleShape {
+                          return MeshShape{
+                              std::make_shared<const MeshObstacle>(m.mesh->placed(translation_m, rotation, 1.0)),
+                              m.file};
+                        },
+                    },
+                    shape);
+}
+
 CellDistance capsule_sphere_cell_distance(const Capsule& c, const Sphere& s) noexcept {
   const Vec3 axis = c.b_m - c.a_m;
   const double t = detail::closest_parameter(c.a_m, axis, axis.squaredNorm(), s.center_m);

@@ -194,6 +194,27 @@ Obstacle obstacle(const Field& f, const std::string& folder) {
   return o;
 }
 
+BasePose base_pose(const Field& f) {
+  f.only_keys({"position", "orientation"});
+  BasePose b;
+  if (f.has("position")) b.position_m = f["position"].point_m();
+  if (f.has("orientation")) b.orientation = unit_quaternion(f["orientation"]);
+  return b;
+}
+
+/// Everything the file placed in the cell's frame, in the robot's base frame instead
+/// (x_base = R^T (x_cell - p)).
+void to_base_frame(Scenario& s, const BasePose& base) {
+  const Mat3 r = base.orientation.toRotationMatrix().transpose();
+  const Vec3 t = -(r * base.position_m);
+  for (ConfigSpec* c : {&s.start, &s.goal}) {
+    if (c->kind != ConfigSpec::Kind::kPosition) continue;
+    c->position_m = r * c->position_m + t;
+    if (c->orientation) c->orientation = (base.orientation.conjugate() * *c->orientation).normalized();
+  }
+  for (Obstacle& o : s.obstacles) o.shape = moved(o.shape, r, t);
+}
+
 ToolCapsule tool(const Field& f) {
   f.only_keys({"length", "radius", "offset"});
   ToolCapsule t;
@@ -336,7 +357,8 @@ std::string folder_of(const std::string& scenario) {
 
 Scenario parse_scenario(const std::string& text, const std::string& name, const std::vector<SourceFile>* embedded) {
   const Field root = io::parse_yaml_text(text, name);
-  root.only_keys({"robot", "start", "goal", "obstacles", "floor", "planner", "tool", "kind", "name", "description"});
+  root.only_keys(
+      {"robot", "start", "goal", "obstacles", "floor", "planner", "tool", "kind", "name", "description", "robot_base"});
   Scenario s;
   s.file = name;
   s.sources.push_back({name, text});
@@ -366,7 +388,7 @@ Scenario parse_scenario(const std::string& text, const std::string& name, const 
     }
   }
   if (root.has("floor")) {
-    // `floor: true` is the plane z = 0 of the robot's base frame; `floor: {z: H}` another height.
+    // `floor: true` is the plane z = 0 of the cell's frame; `floor: {z: H}` another height.
     const Field f = root["floor"];
     std::optional<double> z;
     if (f.node().IsMap()) {
@@ -379,6 +401,10 @@ Scenario parse_scenario(const std::string& text, const std::string& name, const 
       s.obstacles.push_back({HalfSpace{Vec3(0, 0, *z), Vec3::UnitZ()}, "floor"});
       s.obstacle_where.push_back(f.where());
     }
+  }
+  if (root.has("robot_base")) {
+    s.robot_base = base_pose(root["robot_base"]);
+    to_base_frame(s, *s.robot_base);
   }
   if (root.has("tool")) s.tool = tool(root["tool"]);
   if (root.has("planner")) planner(root["planner"], s.planner);

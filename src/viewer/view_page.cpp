@@ -339,6 +339,13 @@ std::string render_view_html(const Scenario& scenario, const std::vector<ViewPat
   data["obstacles"] = obstacles_json(scenario.obstacles);
   data["shapes"] = shapes_json(scenario.obstacles);
   data["influence_m"] = scenario.planner.field.influence_m;
+  // Everything above is in the robot's base frame; the page draws it where the base stands.
+  data["robot_base"] = json();
+  if (scenario.robot_base) {
+    const Eigen::Quaterniond& q = scenario.robot_base->orientation;
+    data["robot_base"] = {{"position", vec_json(scenario.robot_base->position_m)},
+                          {"orientation", {q.w(), q.x(), q.y(), q.z()}}};
+  }
 
   // Start and goal: from the first path where it says, else the scenario resolved as plan does.
   std::optional<Joints> start, goal;

@@ -180,6 +180,23 @@ test('a cell of exact shapes is drawn shape by shape, each with its name for the
   await page.close();
 });
 
+test('a robot placed in the cell (robot_base) is drawn where it stands, the cell where the file puts it', async () => {
+  const placed = join(out, 'placed.yaml');
+  // The base 0.3 m along x, 0.4 m up, turned 90 degrees about z; a cuboid written in the cell's frame.
+  writeFileSync(placed, 'robot_base: {position: [0.3, 0, 0.4], orientation: [0.7071067811865476, 0, 0, 0.7071067811865476]}\n' +
+    'start: {joints_deg: [0, 0, 0, 0, 0, 0]}\ngoal: {joints_deg: [10, 0, 0, 0, 0, 0]}\n' +
+    'obstacles:\n  - {name: box, cuboid: {center: [0.3, 0.6, 0.5], size: [0.1, 0.1, 0.1]}}\n');
+  const html = join(out, 'placed.html');
+  run(env.binary, ['view', placed, '--out', html]);
+  const { page, errors } = await openPage(browser, html);
+  const s = await page.evaluate(() => ({ origins: window.apfstarScene.shapeOrigins.map((o) => [...o]) }));
+  assert.deepEqual(errors, []);
+  const [x, y, z] = s.origins[0];
+  // Read into the base frame by apfstar, drawn back in the cell's frame by the page.
+  assert.ok(Math.abs(x - 0.3) < 1e-6 && Math.abs(y - 0.6) < 1e-6 && Math.abs(z - 0.5) < 1e-6, s.origins[0].join(', '));
+  await page.close();
+});
+
 test("the workspace page shows the sampled point cloud (Fig. 6)", async () => {
   const { page, errors } = await openPage(browser, pages.workspace);
   const s = await page.evaluate(() => ({ ...window.apfstarScene }));

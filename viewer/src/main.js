@@ -29,7 +29,7 @@ function main() {
     publishFailure(String(e.message));
     return;
   }
-  const stage = createStage(gl, ctx.robot);
+  const stage = createStage(gl, ctx.robot, ctx.data.robot_base);
   const world = buildWorld(stage.scene, ctx);
   if (world.cloud) appendSubtitle(describePoints(ctx.data.points));
   const loop = createRenderLoop(stage);

@@ -1,5 +1,6 @@
 // window.apfstarScene: a read-only summary of the page for tests and the curious (docs/viewer.md
 // lists its fields), or the reason the page shows nothing.
+import { Vector3 } from 'three';
 import { dhFrames, capsulesAt } from './kinematics.js';
 import { OBSTACLE, START, GOAL, DANGER, BASE } from './palette.js';
 
@@ -29,6 +30,8 @@ export function publishScene({ data, robot }, stage, { obstacleMesh, shapes, tra
     obstacles: (obstacleMesh ? obstacleMesh.count : 0) + shapes.group.children.length,
     shapes: Object.freeze({ ...shapes.counts, sphere: obstacleMesh ? obstacleMesh.count : 0 }),
     shapeLabels: Object.freeze(shapes.group.children.map((m) => m.userData.label)),
+    // Where each shape's own origin is drawn, in the cell's frame (robot_base applied).
+    shapeOrigins: Object.freeze(shapes.group.children.map((m) => m.getWorldPosition(new Vector3()).toArray())),
     start: !!data.start,
     goal: !!(data.goal || data.goal_position),
     points: cloud ? cloud.geometry.attributes.position.count : 0,

@@ -66,9 +66,10 @@ function addFloorAndAxes(scene, reach) {
 
 /**
  * The stage around a renderer from createRenderer(): the canvas placed in #view, the scene with
- * its lights, floor and axes, and the camera (with `home`, its starting place, for the 'r' key).
+ * its lights, floor and axes, and the camera (with `home`, its starting place, for the 'r' key),
+ * framing the robot where robotBase (the page data's robot_base, or null) puts it in the cell.
  */
-export function createStage(gl, robot) {
+export function createStage(gl, robot, robotBase = null) {
   const { renderer } = gl;
   const fullRatio = Math.min(window.devicePixelRatio || 1, 2);
   renderer.setPixelRatio(fullRatio);
@@ -82,6 +83,11 @@ export function createStage(gl, robot) {
   // Frame the reachable sphere around the shoulder (and the obstacles near it).
   const reach = robot.scene_radius_m || 1;
   const center = new THREE.Vector3(...(robot.scene_center_m || [0, 0, 0]));
+  if (robotBase) {
+    // The robot's reach where its base stands in the cell.
+    const [w, x, y, z] = robotBase.orientation;
+    center.applyQuaternion(new THREE.Quaternion(x, y, z, w)).add(new THREE.Vector3(...robotBase.position));
+  }
   const distance = (0.9 * reach) / Math.tan(THREE.MathUtils.degToRad(20));
   const home = {
     position: center.clone().add(new THREE.Vector3(1, 0.78, 0.55).normalize().multiplyScalar(distance)),

@@ -125,8 +125,16 @@ function addHomeRobot(scene, { robot, obstacles, influence }) {
  * Fills the scene from the page's data (loadSceneData()): { obstacleMesh, shapes, ghosts,
  * tracks, cloud }, what the panel, the playback and window.apfstarScene refer to.
  */
-export function buildWorld(scene, ctx) {
+export function buildWorld(stageScene, ctx) {
   const { data } = ctx;
+  // The data are in the robot's base frame; the stage's grid and axes are the cell's.
+  const scene = new THREE.Group();
+  if (data.robot_base) {
+    const [w, x, y, z] = data.robot_base.orientation;
+    scene.position.set(...data.robot_base.position);
+    scene.quaternion.set(x, y, z, w);
+  }
+  stageScene.add(scene);
   addBaseColumn(scene, ctx.robot);
   const obstacleMesh = addObstacles(scene, ctx.obstacles);
   const shapes = addShapes(scene, data.shapes || []);

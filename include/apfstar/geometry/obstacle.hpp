@@ -44,6 +44,11 @@ struct Obstacle {
 /// and cylinders; a mesh's from MeshObstacle), or none for an unbounded half-space.
 [[nodiscard]] std::optional<Sphere> enclosing_sphere(const ObstacleShape& shape) noexcept;
 
+/// The shape after the rigid motion x -> rotation x + translation_m (rotation orthonormal with
+/// determinant +1): a robot mounted in a cell sees the cell this way in its base frame, and a
+/// moving obstacle is its shape moved. A mesh is placed anew (its hierarchy rebuilt).
+[[nodiscard]] ObstacleShape moved(const ObstacleShape& shape, const Mat3& rotation, const Vec3& translation_m);
+
 /// Capsule to obstacle in cell_distance.hpp's convention (the signed distance, the capsule's
 /// axis point, the obstacle's surface point nearest to it, the outward normal there), for every
 /// shape: the one entry the collision model's closest points and the fields' gradients use.

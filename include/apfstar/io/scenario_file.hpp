@@ -29,6 +29,16 @@ struct SourceFile {
   std::string text;
 };
 
+/// Where the robot stands in the cell (`robot_base`): its base frame's origin and orientation in
+/// the cell's frame, x_cell = position_m + orientation * x_base.
+struct BasePose {
+  Vec3 position_m = Vec3::Zero();
+  Eigen::Quaterniond orientation = Eigen::Quaterniond::Identity();
+};
+
+/// A scenario as read. The file gives positions in the cell's frame; reading turns every one of
+/// them (start, goal, obstacles, floor) into the robot's base frame, the frame the planners,
+/// the reports and the exports speak in. Without `robot_base` the two frames are one.
 struct Scenario {
   std::string file;
   std::string robot_name;
@@ -40,6 +50,8 @@ struct Scenario {
   std::vector<Obstacle> obstacles;
   std::vector<std::string> obstacle_where;
   std::optional<ToolCapsule> tool;
+  /// The robot's base in the cell; none: the base frame is the cell's frame.
+  std::optional<BasePose> robot_base;
   PlannerSettings planner;
   std::string kind;  ///< optional free label (the scene generator writes its kind)
   std::string description;
