@@ -6,6 +6,8 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <fstream>
+#include <string>
 
 #include "apfstar/geometry/distance.hpp"
 #include "apfstar/geometry/triangle_mesh.hpp"
@@ -111,6 +113,22 @@ inline double winding_number(const TriangleMesh& m, const Vec3& p) {
     sum += 2.0 * std::atan2(num, den);
   }
   return sum / (4.0 * kPi);
+}
+
+/// The mesh as an ASCII STL file at `path` (17 digits: it reads back exactly); returns the path.
+inline std::string write_ascii_stl(const std::string& path, const TriangleMesh& m) {
+  std::ofstream f(path);
+  f.precision(17);
+  f << "solid part\n";
+  for (const auto& t : m.triangles) {
+    f << " facet normal 0 0 0\n  outer loop\n";
+    for (const auto i : t) {
+      f << "   vertex " << m.vertices_m[i].x() << " " << m.vertices_m[i].y() << " " << m.vertices_m[i].z() << "\n";
+    }
+    f << "  endloop\n endfacet\n";
+  }
+  f << "endsolid part\n";
+  return path;
 }
 
 }  // namespace apfstar::test

@@ -1,7 +1,9 @@
 #include "apfstar/io/scenario_file.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
+#include <cstdint>
 #include <filesystem>
 #include <optional>
 #include <sstream>
@@ -12,33 +14,18 @@
 #include "apfstar/io/robot_file.hpp"
 #include "apfstar/io/urdf_file.hpp"
 #include "apfstar/registry/planners.hpp"
+#include "scenario_mesh.hpp"
 #include "yaml_fields.hpp"
 
 namespace apfstar {
 namespace {
 
 using io::Field;
+using io::mesh_shape;
+using io::unit_quaternion;
 
 constexpr std::size_t kMaxObstacles = 10000;
 constexpr std::size_t kMaxPointsPerObstacle = 100'000;
-/// How far from 1 a quaternion's length may be (rounding of printed values), else it is refused.
-constexpr double kQuaternionUnitTolerance = 1e-6;
-
-/// [w, x, y, z], of length 1 within kQuaternionUnitTolerance, normalised.
-Eigen::Quaterniond unit_quaternion(const Field& o) {
-  const auto q = o.vector<4>();
-  if (q.norm() < 1e-9) o.fail("the quaternion [w, x, y, z] has zero length");
-  // A quaternion far from unit length is a mistake (a typo, or an axis given as the
-  // quaternion), not something to normalise silently.
-  if (std::fabs(q.norm() - 1.0) > kQuaternionUnitTolerance) {
-    std::ostringstream m;
-    m.precision(9);
-    m << "the quaternion [w, x, y, z] has length " << q.norm() << ", not 1: give a unit quaternion (within 1e-6)";
-    o.fail(m.str());
-  }
-  return Eigen::Quaterniond(q[0], q[1], q[2], q[3]).normalized();
-}
-
 ConfigSpec config(const Field& f) {
   f.only_keys({"joints", "joints_deg", "position", "orientation"});
   ConfigSpec c;
@@ -70,40 +57,6 @@ Capsule segment_shape(const Field& f) {
 
 /// The shape of one obstacle entry; the paper's forms (a sphere, a box or points as their
 /// bounding spheres, Eq. 3) and the exact cell shapes.
-/// `{mesh: {file, position, orientation, scale}}`: the file relative to the scenario's folder,
-/// read by assimp (io/mesh_file.hpp), placed in the cell; `bounding: sphere` gives the paper's
-/// bounding sphere of its vertices instead (the smallest enclosing one, as for `points`).
-ObstacleShape mesh_shape(const Field& f, const std::string& folder) {
-  f.only_keys({"mesh", "bounding", "name"});
-  const Field m = f["mesh"];
-  m.only_keys({"file", "position", "orientation", "scale"});
-  const std::string file = m["file"].text();
-  if (file.empty()) m["file"].fail("the mesh file name is empty");
-  const std::string path = file[0] == '/' || folder.empty() ? file : folder + "/" + file;
-  const Vec3 position = m.has("position") ? m["position"].point_m() : Vec3::Zero();
-  const Mat3 rotation = m.has("orientation") ? unit_quaternion(m["orientation"]).toRotationMatrix() : Mat3::Identity();
-  const double scale = m.has("scale") ? m["scale"].positive() : 1.0;
-  bool bounding_sphere = false;
-  if (f.has("bounding")) {
-    const std::string b = f["bounding"].text();
-    if (b != "sphere" && b != "none") f["bounding"].fail("expected 'sphere' or 'none', got '" + b + "'");
-    bounding_sphere = b == "sphere";
-  }
-  TriangleMesh mesh;
-  try {
-    mesh = read_mesh_file(path, scale);
-  } catch (const InputError& e) {
-    m["file"].fail(e.what());
-  }
-  for (Vec3& v : mesh.vertices_m) v = position + rotation * v;
-  if (bounding_sphere) return minimal_enclosing_sphere(mesh.vertices_m);
-  try {
-    return MeshShape{std::make_shared<const MeshObstacle>(mesh), file};
-  } catch (const std::invalid_argument& e) {
-    m["file"].fail(path + ": " + e.what());
-  }
-}
-
 ObstacleShape obstacle_shape(const Field& f, const std::string& folder) {
   static constexpr std::initializer_list<const char*> kForms = {"center",   "box",     "points", "cuboid",
                                                                 "cylinder", "capsule", "plane",  "mesh"};

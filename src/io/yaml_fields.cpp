@@ -376,4 +376,23 @@ std::string read_text_file(const std::string& file) {
 
 Field load_yaml_file(const std::string& file) { return parse_yaml_text(read_text_file(file), file); }
 
+namespace {
+/// How far from 1 a quaternion's length may be (rounding of printed values), else it is refused.
+constexpr double kQuaternionUnitTolerance = 1e-6;
+}  // namespace
+
+Eigen::Quaterniond unit_quaternion(const Field& o) {
+  const auto q = o.vector<4>();
+  if (q.norm() < 1e-9) o.fail("the quaternion [w, x, y, z] has zero length");
+  // A quaternion far from unit length is a mistake (a typo, or an axis given as the
+  // quaternion), not something to normalise silently.
+  if (std::fabs(q.norm() - 1.0) > kQuaternionUnitTolerance) {
+    std::ostringstream m;
+    m.precision(9);
+    m << "the quaternion [w, x, y, z] has length " << q.norm() << ", not 1: give a unit quaternion (within 1e-6)";
+    o.fail(m.str());
+  }
+  return Eigen::Quaterniond(q[0], q[1], q[2], q[3]).normalized();
+}
+
 }  // namespace apfstar::io

@@ -4,6 +4,7 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include <Eigen/Geometry>
 #include <initializer_list>
 #include <nlohmann/json.hpp>
 #include <string>
@@ -62,6 +63,10 @@ class Field {
   std::string path_;
   YAML::Node node_;
 };
+
+/// A rotation as [w, x, y, z]: of length 1 within 1e-6 (printed values rounded to 7 digits pass;
+/// anything farther is a mistake, refused rather than normalised silently), normalised.
+[[nodiscard]] Eigen::Quaterniond unit_quaternion(const Field& f);
 
 /// Runs a reader; a yaml-cpp exception that escapes the field checks (a last line of defence)
 /// becomes an InputError naming the file and line, never a crash.

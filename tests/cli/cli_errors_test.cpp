@@ -364,6 +364,19 @@ std::vector<Case> cases() {
        kPlan,
        2,
        {mesh_error("more than the limit of 200000 triangles for a mesh")}},
+      {"E-MESH-10",
+       {{"s.yaml", scenario("obstacles:\n  - {name: part, mesh: {vertices: [[0.5, 0, 0], [0.6, 0, 0], [0.5, 0.1, 0]], "
+                            "triangles: [[0, 1, 3]]}}\n")}},
+       kPlan,
+       2,
+       {"s.yaml: obstacles\\[0\\]\\.mesh\\.triangles\\[0\\]\\[2\\] \\(line 4\\): a vertex index must be a whole "
+        "number from 0 to 2 \\(the 3 vertices\\), got 3 \\(obstacle 'part'\\)"}},
+      {"E-MESH-11",
+       {{"s.yaml", scenario("obstacles:\n  - {mesh: {file: part.stl, vertices: [[0.5, 0, 0]], triangles: [[0, 0, 0]]}}\n")}},
+       kPlan,
+       2,
+       {"s.yaml: obstacles\\[0\\]\\.mesh \\(line 4\\): give either 'file' \\(a mesh file\\) or 'vertices' and "
+        "'triangles' \\(the mesh in place\\), not both"}},
       // ---- the problem: limits, collisions, reach
       {"E-PRB-01",
        {{"s.yaml", text("start: {joints_deg: [0, 150, 0, 0, 0, 0]}\n" + kGoal)}},

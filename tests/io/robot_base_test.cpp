@@ -31,23 +31,6 @@ std::string quat(const Eigen::Quaterniond& q) {
   return s.str();
 }
 
-/// An ASCII STL of the cube [-h, h]^3 (the mesh tests' cube).
-std::string write_cube_stl(const std::string& dir, double h) {
-  const TriangleMesh m = test::cube_mesh(h);
-  const std::string path = dir + "/cube.stl";
-  std::ofstream f(path);
-  f.precision(17);
-  f << "solid cube\n";
-  for (const auto& t : m.triangles) {
-    f << " facet normal 0 0 0\n  outer loop\n";
-    for (const auto i : t)
-      f << "   vertex " << m.vertices_m[i].x() << " " << m.vertices_m[i].y() << " " << m.vertices_m[i].z() << "\n";
-    f << "  endloop\n endfacet\n";
-  }
-  f << "endsolid cube\n";
-  return path;
-}
-
 /// One cell of every shape at seeded places in the base frame, written in the frame x -> R x + t:
 /// the identity gives the base-frame file; the robot's base pose gives the cell-frame file.
 std::string cell_text(std::mt19937_64& rng, const Eigen::Quaterniond& q, const Vec3& t, const std::string& stl) {
@@ -76,7 +59,7 @@ std::string cell_text(std::mt19937_64& rng, const Eigen::Quaterniond& q, const V
 const std::string kStartGoal = "start: {joints_deg: [0, 0, 0, 0, 0, 0]}\ngoal: {joints_deg: [30, 0, 0, 0, 0, 0]}\n";
 
 TEST(RobotBase, ACellWrittenAroundAPlacedRobotHasTheSameClearanceAsItInTheBaseFrame) {
-  const std::string stl = write_cube_stl(test::temp_dir("robot_base"), 1.0);
+  const std::string stl = test::write_ascii_stl(test::temp_dir("robot_base") + "/cube.stl", test::cube_mesh(1.0));
   std::mt19937_64 rng(424242);
   std::uniform_real_distribution<double> u(-1.0, 1.0);
   std::normal_distribution<double> g(0.0, 1.0);

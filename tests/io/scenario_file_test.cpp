@@ -3,9 +3,13 @@
 
 #include <gtest/gtest.h>
 
+#include <random>
+#include <sstream>
+
 #include "apfstar/core/error.hpp"
 #include "apfstar/io/scenario_problem.hpp"
 #include "apfstar/planning/problem.hpp"
+#include "mesh_shapes.hpp"
 #include "test_support.hpp"
 
 namespace apfstar {
@@ -301,6 +305,50 @@ TEST(ScenarioFile, BadCellShapesNameTheObstacleAndTheKey) {
   EXPECT_NE(error_of(kStartGoal + "obstacles:\n  - {cuboid: {center: [0, 0, 0], size: [1, 1, 1], spin: 1}}\n")
                 .find("unknown key 'spin'"),
             std::string::npos);
+}
+
+}  // namespace
+}  // namespace apfstar
+
+namespace apfstar {
+namespace {
+
+TEST(ScenarioFile, AMeshWrittenInPlaceIsTheSameObstacleAsTheSameMeshInAFile) {
+  // A torus (not convex: the hole) placed, turned and scaled the same way in both forms.
+  const TriangleMesh torus = test::torus_mesh(1.0, 0.4, 16, 8);
+  const std::string stl = test::write_ascii_stl(test::temp_dir("inline_mesh") + "/torus.stl", torus);
+  std::ostringstream in_place;
+  in_place.precision(17);
+  in_place << "{vertices: [";
+  for (std::size_t i = 0; i < torus.vertices_m.size(); ++i) {
+    const Vec3& v = torus.vertices_m[i];
+    in_place << (i ? ", " : "") << "[" << v.x() << ", " << v.y() << ", " << v.z() << "]";
+  }
+  in_place << "], triangles: [";
+  for (std::size_t i = 0; i < torus.triangles.size(); ++i) {
+    const auto& t = torus.triangles[i];
+    in_place << (i ? ", " : "") << "[" << t[0] << ", " << t[1] << ", " << t[2] << "]";
+  }
+  in_place << "]";
+  const std::string placement = ", position: [0.4, 0.1, 0.3], orientation: [0.8, 0.6, 0, 0], scale: 0.1}";
+  const Scenario a = parse_scenario_text(kStartGoal + "obstacles:\n  - {mesh: {file: " + stl + placement + "}\n", "a");
+  const Scenario b =
+      parse_scenario_text(kStartGoal + "obstacles:\n  - {mesh: " + in_place.str() + placement + "}\n", "b");
+  const auto& ma = *std::get<MeshShape>(a.obstacles.at(0).shape).mesh;
+  const auto& mb = *std::get<MeshShape>(b.obstacles.at(0).shape).mesh;
+  EXPECT_EQ(mb.triangle_count(), torus.triangles.size());
+  EXPECT_EQ(ma.triangle_count(), mb.triangle_count());
+  EXPECT_TRUE(mb.closed());
+  // STL stores 32-bit floats (assimp reads them so): the file's vertices are the in-place ones to
+  // ~1e-7 of their size, here 1e-8 m.
+  EXPECT_NEAR(ma.volume_m3(), mb.volume_m3(), 1e-6 * mb.volume_m3());
+  const Robot robot = irb120();
+  const CollisionModel ca(robot, a.obstacles), cb(robot, b.obstacles);
+  std::mt19937_64 rng(5);
+  for (int i = 0; i < test::scaled(1000); ++i) {
+    const Joints q = test::random_joints(robot, rng);
+    ASSERT_NEAR(ca.clearance_m(q), cb.clearance_m(q), 1e-7) << i;
+  }
 }
 
 }  // namespace
