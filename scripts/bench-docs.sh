@@ -74,7 +74,7 @@ re-certification (it is then counted as a failure and printed on stderr), 2 for 
 
 ## What is measured
 
-- **Scenes.** `apfstar scenes` / `apfstar bench` without a folder generate IRB120 scenes of five
+- **Scenes.** `apfstar scenes` / `apfstar bench` without a folder generate IRB120 scenes of six
   kinds (`include/apfstar/scenes/scene_generator.hpp` has the exact rules, the tests check them):
   start and goal flange positions in a ring in front of and beside the robot, solved by the
   house's IK rule, at least 0.25 m apart, both at least 0.03 m clear; spheres that keep 0.02 m
@@ -86,6 +86,10 @@ re-certification (it is then counted as a failure and printed on stderr), 2 for 
     d_o = 0.15 m), sometimes one more near the motion.
   - `narrow`: two spheres on either side of the wrist's straight-line way, 0.14-0.22 m apart.
   - `clutter`: 5-8 smaller spheres, half near the straight motion, half anywhere within reach.
+  - `cell`: a robot cell of exact shapes, no spheres: the floor, a table top with 1-3 fixtures,
+    a fence behind the robot and sometimes one beside it, a pillar, and half the time a ring part
+    (a 576-triangle mesh) on the table; the straight motion collides with the cell, and a path up
+    to home, around and down is certified free (solvable by construction).
 - **Planners.** `apf` (classical APF), `apf-joint` (the modified APF alone), `apf-astar` (the
   paper's hybrid), `astar` (joint-space A* alone), and OMPL 1.5's `rrt-connect` (plus `prm`,
   `rrt-star`, `bit-star` on request) in the same joint space, with our collision model as its

@@ -10,6 +10,7 @@
 #include <string>
 
 #include "apfstar/geometry/distance.hpp"
+#include "apfstar/geometry/mesh_primitives.hpp"
 #include "apfstar/geometry/triangle_mesh.hpp"
 
 namespace apfstar::test {
@@ -35,28 +36,8 @@ inline TriangleMesh open_box_mesh(double h = 1.0) {
   return m;
 }
 
-/// A torus about z: tube radius r at distance big_r from the axis, nu x nv quads, 2 nu nv
-/// triangles, outward. Not convex: the hole and the inner side test the hierarchy's pruning and
-/// the parity rays.
-inline TriangleMesh torus_mesh(double big_r, double r, int nu, int nv, const Vec3& centre = Vec3::Zero()) {
-  TriangleMesh m;
-  for (int i = 0; i < nu; ++i) {
-    const double u = 2.0 * kPi * i / nu;
-    for (int j = 0; j < nv; ++j) {
-      const double v = 2.0 * kPi * j / nv;
-      m.vertices_m.push_back(centre + Vec3((big_r + r * std::cos(v)) * std::cos(u),
-                                           (big_r + r * std::cos(v)) * std::sin(u), r * std::sin(v)));
-    }
-  }
-  const auto id = [&](int i, int j) { return static_cast<std::uint32_t>(((i + nu) % nu) * nv + (j + nv) % nv); };
-  for (int i = 0; i < nu; ++i) {
-    for (int j = 0; j < nv; ++j) {
-      m.triangles.push_back({id(i, j), id(i + 1, j), id(i + 1, j + 1)});
-      m.triangles.push_back({id(i, j), id(i + 1, j + 1), id(i, j + 1)});
-    }
-  }
-  return m;
-}
+/// The library's torus (apfstar/geometry/mesh_primitives.hpp), under the tests' name.
+using ::apfstar::torus_mesh;
 
 /// A UV sphere: nu meridians, nv parallels (poles as single vertices), outward.
 inline TriangleMesh sphere_mesh(double radius, int nu, int nv, const Vec3& centre = Vec3::Zero()) {

@@ -299,7 +299,7 @@ void register_scenario(py::module_& m) {
         for (const SceneKind k : all_scene_kinds()) names.emplace_back(to_string(k));
         return names;
       },
-      "The generated scene kinds: open, trap, near-goal, narrow, clutter (docs/benchmarks.md, 'Scene kinds').");
+      "The generated scene kinds: open, trap, near-goal, narrow, clutter, cell (docs/benchmarks.md, 'Scene kinds').");
   m.def(
       "generate_scenes",
       [](int count, std::uint64_t seed, const py::object& kinds) {

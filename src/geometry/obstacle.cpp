@@ -2,17 +2,10 @@
 
 #include <cmath>
 
+#include "apfstar/core/overloaded.hpp"
 #include "apfstar/geometry/distance.hpp"
 
 namespace apfstar {
-namespace {
-template <class... F>
-struct Overloaded : F... {
-  using F::operator()...;
-};
-template <class... F>
-Overloaded(F...) -> Overloaded<F...>;
-}  // namespace
 
 std::vector<Obstacle> sphere_obstacles(const std::vector<Sphere>& spheres) {
   std::vector<Obstacle> out;

@@ -5,14 +5,32 @@
 #include <nlohmann/json.hpp>
 #include <random>
 #include <stdexcept>
+#include <variant>
 
 #include "apfstar/collision/collision_model.hpp"
 #include "apfstar/collision/motion_check.hpp"
+#include "apfstar/core/overloaded.hpp"
 #include "apfstar/geometry/distance.hpp"
 #include "apfstar/kinematics/inverse.hpp"
+#include "scene_stream.hpp"
 
 namespace apfstar {
+
+std::optional<Joints> scenes_detail::ring_endpoint(Stream& rng, const CollisionModel& model, const Joints& reference,
+                                                   double clearance_m) {
+  const double radius = rng.uniform(0.25, 0.55);
+  const double azimuth = deg_to_rad(rng.uniform(-120.0, 120.0));
+  const Vec3 p(radius * std::cos(azimuth), radius * std::sin(azimuth), rng.uniform(0.10, 0.70));
+  for (const Joints& q : solve_position(model.robot(), p, reference)) {
+    if (model.robot().within_limits(q) && model.clearance_m(q) >= clearance_m) return q;
+  }
+  return std::nullopt;
+}
+
 namespace {
+
+using scenes_detail::ring_endpoint;
+using scenes_detail::Stream;
 
 constexpr int kForearm = 1;  // capsule indices of the IRB120 model (robots/irb120.yaml)
 constexpr int kWrist = 2;
@@ -20,37 +38,6 @@ constexpr int kMaxSceneTries = 10000;
 constexpr int kMaxSphereTries = 200;
 const Vec3 kShoulder(0.0, 0.0, 0.29);
 constexpr double kMaxCentreReach_m = 0.75;
-
-/// A seeded stream with its own uniform mapping (the same numbers on every standard library).
-class Stream {
- public:
-  Stream(std::uint64_t seed, SceneKind kind, int index) {
-    std::seed_seq seq{static_cast<std::uint32_t>(seed), static_cast<std::uint32_t>(seed >> 32),
-                      static_cast<std::uint32_t>(kind), static_cast<std::uint32_t>(index), 0x5ce7e5u};
-    engine_.seed(seq);
-  }
-  /// Uniform in [lo, hi).
-  double uniform(double lo, double hi) {
-    const double u = static_cast<double>(engine_() >> 11) * 0x1.0p-53;
-    return lo + (hi - lo) * u;
-  }
-  /// Uniform in {lo, ..., hi}.
-  int integer(int lo, int hi) {
-    const auto span = static_cast<std::uint64_t>(hi - lo + 1);
-    return lo + static_cast<int>(engine_() % span);
-  }
-  bool chance(double p) { return uniform(0.0, 1.0) < p; }
-  Vec3 unit() {
-    for (;;) {
-      const Vec3 v(uniform(-1, 1), uniform(-1, 1), uniform(-1, 1));
-      const double n = v.norm();
-      if (n > 1e-3 && n <= 1.0) return v / n;
-    }
-  }
-
- private:
-  std::mt19937_64 engine_;
-};
 
 /// What every placement is checked against.
 struct Builder {
@@ -89,17 +76,6 @@ struct Builder {
 
   void add(const Sphere& s) { spheres.push_back(s); }
 };
-
-/// A flange position in the ring of the header, and the IK rule's configuration for it.
-std::optional<Joints> endpoint(Stream& rng, const Builder& b, const Joints& reference, double clearance_m) {
-  const double radius = rng.uniform(0.25, 0.55);
-  const double azimuth = deg_to_rad(rng.uniform(-120.0, 120.0));
-  const Vec3 p(radius * std::cos(azimuth), radius * std::sin(azimuth), rng.uniform(0.10, 0.70));
-  for (const Joints& q : solve_position(b.robot, p, reference)) {
-    if (b.robot.within_limits(q) && b.bare.clearance_m(q) >= clearance_m) return q;
-  }
-  return std::nullopt;
-}
 
 /// A sphere of radius r near the straight motion: centred `offset_m` beyond the surface of a
 /// link (forearm or wrist; any link when `any_link`) at q(t) in direction `dir`.
@@ -258,6 +234,42 @@ std::string fixed3(const Vec3& p) {
   return buf;
 }
 
+nlohmann::ordered_json point(const Vec3& p) { return {p.x(), p.y(), p.z()}; }
+
+/// A cell obstacle as the scenario file writes it (docs/file-formats.md).
+nlohmann::ordered_json cell_obstacle_json(const Obstacle& o) {
+  nlohmann::ordered_json j;
+  if (!o.name.empty()) j["name"] = o.name;
+  std::visit(Overloaded{
+                 [&](const Sphere& x) {
+                   j["center"] = point(x.center_m);
+                   j["radius"] = x.radius_m;
+                 },
+                 [&](const Cuboid& x) {
+                   const Eigen::Quaterniond q(x.rotation);
+                   j["cuboid"] = {{"center", point(x.center_m)},
+                                  {"size", point(2.0 * x.half_size_m)},
+                                  {"orientation", {q.w(), q.x(), q.y(), q.z()}}};
+                 },
+                 [&](const Cylinder& x) {
+                   j["cylinder"] = {{"from", point(x.from_m)}, {"to", point(x.to_m)}, {"radius", x.radius_m}};
+                 },
+                 [&](const Capsule& x) {
+                   j["capsule"] = {{"from", point(x.a_m)}, {"to", point(x.b_m)}, {"radius", x.radius_m}};
+                 },
+                 [&](const HalfSpace& x) {
+                   j["plane"] = {{"point", point(x.point_m)}, {"normal", point(x.normal)}};
+                 },
+                 [&](const MeshShape& x) {
+                   nlohmann::ordered_json vertices = nlohmann::ordered_json::array();
+                   for (const Vec3& v : x.mesh->mesh().vertices_m) vertices.push_back(point(v));
+                   j["mesh"] = {{"vertices", std::move(vertices)}, {"triangles", x.mesh->mesh().triangles}};
+                 },
+             },
+             o.shape);
+  return j;
+}
+
 std::string description(const GeneratedScene& s) {
   return std::string("generated ") + to_string(s.kind) + " scene " + std::to_string(s.index) + " (seed " +
          std::to_string(s.seed) + ")";
@@ -266,8 +278,8 @@ std::string description(const GeneratedScene& s) {
 }  // namespace
 
 const std::vector<SceneKind>& all_scene_kinds() {
-  static const std::vector<SceneKind> kinds = {SceneKind::kOpen, SceneKind::kTrap, SceneKind::kNearGoal,
-                                               SceneKind::kNarrow, SceneKind::kClutter};
+  static const std::vector<SceneKind> kinds = {SceneKind::kOpen,   SceneKind::kTrap,    SceneKind::kNearGoal,
+                                               SceneKind::kNarrow, SceneKind::kClutter, SceneKind::kCell};
   return kinds;
 }
 
@@ -283,6 +295,8 @@ const char* to_string(SceneKind kind) {
       return "narrow";
     case SceneKind::kClutter:
       return "clutter";
+    case SceneKind::kCell:
+      return "cell";
   }
   return "unknown";
 }
@@ -296,12 +310,23 @@ std::optional<SceneKind> parse_scene_kind(const std::string& name) {
 
 GeneratedScene generate_scene(SceneKind kind, std::uint64_t seed, int index, const SceneRules& rules) {
   Stream rng(seed, kind, index);
+  const auto named = [&](GeneratedScene s) {
+    s.kind = kind;
+    s.seed = seed;
+    s.index = index;
+    s.name = std::string(to_string(kind)) + "-" + padded(index, 3);
+    return s;
+  };
   for (int attempt = 0; attempt < kMaxSceneTries; ++attempt) {
+    if (kind == SceneKind::kCell) {
+      if (std::optional<GeneratedScene> s = scenes_detail::try_cell_scene(rng, rules)) return named(std::move(*s));
+      continue;
+    }
     Builder b(rules);
     b.goal_clearance_m = kind == SceneKind::kNearGoal ? rules.near_goal_clearance_m : rules.endpoint_clearance_m;
-    const std::optional<Joints> start = endpoint(rng, b, Joints::Zero(), rules.endpoint_clearance_m);
+    const std::optional<Joints> start = ring_endpoint(rng, b.bare, Joints::Zero(), rules.endpoint_clearance_m);
     if (!start) continue;
-    const std::optional<Joints> goal = endpoint(rng, b, *start, rules.endpoint_clearance_m);
+    const std::optional<Joints> goal = ring_endpoint(rng, b.bare, *start, rules.endpoint_clearance_m);
     if (!goal) continue;
     b.start = *start;
     b.goal = *goal;
@@ -326,19 +351,17 @@ GeneratedScene generate_scene(SceneKind kind, std::uint64_t seed, int index, con
       case SceneKind::kClutter:
         ok = place_clutter(rng, b);
         break;
+      case SceneKind::kCell:  // above
+        break;
     }
     if (!ok) continue;
     const CollisionModel model(b.robot, b.spheres);
     if (kind == SceneKind::kTrap && check_segment(model, b.start, b.goal).collision_free) continue;
     GeneratedScene s;
-    s.kind = kind;
-    s.seed = seed;
-    s.index = index;
-    s.name = std::string(to_string(kind)) + "-" + padded(index, 3);
     s.start = b.start;
     s.goal = b.goal;
     s.obstacles = std::move(b.spheres);
-    return s;
+    return named(std::move(s));
   }
   throw std::runtime_error(std::string("scene generator: could not make ") + to_string(kind) + " scene " +
                            std::to_string(index) + " for seed " + std::to_string(seed));
@@ -375,6 +398,8 @@ std::string scene_yaml(const GeneratedScene& s) {
   for (const Sphere& o : s.obstacles) {
     y += "  - {center: " + list(o.center_m.data(), 3) + ", radius: " + exact(o.radius_m) + "}\n";
   }
+  // The cell's shapes as JSON flow mappings (YAML reads them as they are); numbers round-trip.
+  for (const Obstacle& o : s.cell) y += "  - " + cell_obstacle_json(o).dump() + "\n";
   return y;
 }
 
@@ -389,6 +414,7 @@ std::string scene_json(const GeneratedScene& s) {
   for (const Sphere& o : s.obstacles) {
     j["obstacles"].push_back({{"center", {o.center_m.x(), o.center_m.y(), o.center_m.z()}}, {"radius", o.radius_m}});
   }
+  for (const Obstacle& o : s.cell) j["obstacles"].push_back(cell_obstacle_json(o));
   return j.dump(2) + "\n";
 }
 

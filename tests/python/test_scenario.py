@@ -166,7 +166,7 @@ def test_generated_scenes_are_the_files_of_apfstar_scenes(tmp_path):
         assert f.read_text() == s.text
     with pytest.raises(ValueError, match="--kind: unknown kind 'spiral'"):
         apfstar.generate_scenes(1, kinds="spiral")
-    assert apfstar.scene_kinds() == ["open", "trap", "near-goal", "narrow", "clutter"]
+    assert apfstar.scene_kinds() == ["open", "trap", "near-goal", "narrow", "clutter", "cell"]
 
 
 def test_numpy_values_in_dicts_and_settings(experiment_2):

@@ -5,6 +5,8 @@
 
 #include <gtest/gtest.h>
 
+#include <map>
+#include <random>
 #include <set>
 
 #include "apfstar/collision/motion_check.hpp"
@@ -22,8 +24,15 @@ const SceneRules kRules;
 
 int scenes_per_kind() { return test::scaled(25); }
 
+/// Every obstacle of a generated scene: the spheres, then the cell's shapes (the file's order).
+std::vector<Obstacle> all_obstacles(const GeneratedScene& s) {
+  std::vector<Obstacle> out = sphere_obstacles(s.obstacles);
+  out.insert(out.end(), s.cell.begin(), s.cell.end());
+  return out;
+}
+
 TEST(SceneKinds, NamesRoundTrip) {
-  ASSERT_EQ(all_scene_kinds().size(), 5u);
+  ASSERT_EQ(all_scene_kinds().size(), 6u);
   for (const SceneKind k : all_scene_kinds()) EXPECT_EQ(parse_scene_kind(to_string(k)), k);
   EXPECT_EQ(parse_scene_kind("near_goal"), std::nullopt);
   EXPECT_EQ(parse_scene_kind("all"), std::nullopt);
@@ -37,7 +46,7 @@ TEST_P(EveryKind, StartAndGoalAreValidReachableAndApart) {
   for (int i = 0; i < scenes_per_kind(); ++i) {
     const GeneratedScene s = generate_scene(GetParam(), 11, i);
     SCOPED_TRACE(s.name);
-    const CollisionModel model(robot, s.obstacles);
+    const CollisionModel model(robot, all_obstacles(s));
     EXPECT_TRUE(robot.within_limits(s.start));
     EXPECT_TRUE(robot.within_limits(s.goal));
     EXPECT_GE(model.clearance_m(s.start), kRules.endpoint_clearance_m);
@@ -65,10 +74,25 @@ TEST_P(EveryKind, FilesReadBackToTheSameProblem) {
       const std::string text = json ? scene_json(s) : scene_yaml(s);
       const Scenario sc = parse_scenario_text(text, s.name + (json ? ".json" : ".yaml"));
       EXPECT_EQ(sc.kind, to_string(GetParam()));
-      ASSERT_EQ(sc.obstacles.size(), s.obstacles.size());
+      ASSERT_EQ(sc.obstacles.size(), s.obstacles.size() + s.cell.size());
       for (std::size_t k = 0; k < s.obstacles.size(); ++k) {
         EXPECT_EQ(std::get<Sphere>(sc.obstacles[k].shape).center_m, s.obstacles[k].center_m);
         EXPECT_EQ(std::get<Sphere>(sc.obstacles[k].shape).radius_m, s.obstacles[k].radius_m);
+      }
+      for (std::size_t k = 0; k < s.cell.size(); ++k) {
+        const Obstacle& read = sc.obstacles[s.obstacles.size() + k];
+        EXPECT_EQ(read.name, s.cell[k].name);
+        EXPECT_STREQ(shape_kind(read.shape), shape_kind(s.cell[k].shape));
+      }
+      if (!s.cell.empty()) {
+        // The shapes read back are the generated ones (a cuboid's turn goes through a quaternion:
+        // equal to rounding), judged by the clearance of seeded configurations.
+        const CollisionModel generated(irb120(), all_obstacles(s)), read(irb120(), sc.obstacles);
+        std::mt19937_64 rng(static_cast<std::uint64_t>(i));
+        for (int c = 0; c < 200; ++c) {
+          const Joints q = test::random_joints(irb120(), rng);
+          ASSERT_NEAR(generated.clearance_m(q), read.clearance_m(q), 1e-12);
+        }
       }
       const Problem p = resolve_problem(sc);
       EXPECT_EQ(p.start, s.start);
@@ -171,6 +195,46 @@ TEST(SceneDefinitions, ClutterHasFiveToEightSpheres) {
   }
   if (scenes_per_kind() >= 20) {
     EXPECT_GE(counts.size(), 3u) << "the count varies";
+  }
+}
+
+TEST(SceneDefinitions, CellIsARobotCellThatItsThreeSegmentPathSolves) {
+  const Robot robot = irb120();
+  int parts = 0, two_fences = 0;
+  for (int i = 0; i < scenes_per_kind(); ++i) {
+    const GeneratedScene g = generate_scene(SceneKind::kCell, 13, i);
+    SCOPED_TRACE(g.name);
+    EXPECT_TRUE(g.obstacles.empty());
+    std::map<std::string, int> kinds;
+    for (const Obstacle& o : g.cell) kinds[shape_kind(o.shape)] += 1;
+    EXPECT_EQ(kinds["plane"], 1);           // the floor
+    EXPECT_GE(kinds["cuboid"], 1 + 1 + 1);  // the table top, a fixture, a fence
+    EXPECT_LE(kinds["cuboid"], 1 + 3 + 2);
+    EXPECT_EQ(kinds["cylinder"], 1);
+    EXPECT_LE(kinds["mesh"], 1);
+    parts += kinds["mesh"];
+    for (const Obstacle& o : g.cell) two_fences += o.name == "fence side";
+    // Through the file, as a planner gets it: the path up, around at home and down is free.
+    const Scenario sc = parse_scenario_text(scene_yaml(g), g.name + ".yaml");
+    const CollisionModel model(robot, sc.obstacles);
+    Joints up_start = Joints::Zero(), up_goal = Joints::Zero();
+    up_start[0] = g.start[0];
+    up_goal[0] = g.goal[0];
+    const Joints path[4] = {g.start, up_start, up_goal, g.goal};
+    EXPECT_FALSE(check_segment(model, g.start, g.goal).collision_free) << "the straight motion is blocked";
+    for (int k = 0; k < 3; ++k) {
+      EXPECT_TRUE(check_segment(model, path[k], path[k + 1]).collision_free) << "segment " << k;
+      // Dense sampling agrees (an independent look at the same segment).
+      for (int j = 0; j <= 500; ++j) {
+        const Joints q = path[k] + (j / 500.0) * (path[k + 1] - path[k]);
+        ASSERT_GT(model.clearance_m(q), 0.0) << "segment " << k << " sample " << j;
+      }
+    }
+  }
+  if (scenes_per_kind() >= 20) {
+    EXPECT_GT(parts, 0) << "some cells hold a mesh part";
+    EXPECT_LT(parts, scenes_per_kind());
+    EXPECT_GT(two_fences, 0);
   }
 }
 

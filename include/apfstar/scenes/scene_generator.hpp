@@ -1,5 +1,5 @@
 // Seeded scene generator for the benchmarks (`apfstar scenes`, `apfstar bench`): IRB120
-// scenarios of five kinds, each with a definition that its scenes satisfy (tests check them).
+// scenarios of six kinds, each with a definition that its scenes satisfy (tests check them).
 //
 // Every scene (docs/benchmarks.md, "Scene kinds"):
 //   - start and goal: flange positions drawn in a ring in front of and beside the robot
@@ -27,6 +27,20 @@
 //              narrow_gap_min_m..narrow_gap_max_m apart, centred on the wrist's way.
 //   clutter    clutter_min..clutter_max spheres (r 0.04-0.09 m), half near the straight motion
 //              (centre within 1.5 radii of a link at some q(t)), half anywhere within reach.
+//   cell       a robot cell of exact shapes (GeneratedScene::cell, no spheres): the floor (z = 0);
+//              a table top (a 2 cm slab 0.25-0.40 m deep, 0.6-1.0 m wide, its top at
+//              cell_table_min_m..cell_table_max_m, its near edge 0.22-0.32 m from the base axis,
+//              at an azimuth within +-60 deg) with 1-3 fixtures on it (cuboids of 4-10 cm edges,
+//              turned about z); a fence behind the robot and, half the time, one beside it
+//              (cuboids 2 cm x 1.4 m x 1.2 m, 0.55-0.70 m from the base axis); a pillar (a
+//              cylinder of r 0.04-0.07 m, 1.2 m high, 0.60-0.75 m from the base axis); and half
+//              the time a ring part lying on the table (a closed torus mesh of 576 triangles).
+//              Start and goal are drawn in the ring above, clear of the cell, and the straight
+//              motion between them collides with the cell (as in trap); the scene is
+//              solvable by construction: start -> raised(start) -> raised(goal) -> goal, where
+//              raised(q) keeps q's joint 1 and puts the others at home (0), is three straight
+//              joint motions certified with cell_path_clearance_m of margin (a path the planners'
+//              default clearance margin allows).
 // Deterministic: scene i of a kind depends on (seed, kind, i) only, through a 64-bit Mersenne
 // twister and our own uniform mapping (no std:: distributions, whose output is
 // implementation-defined), so `--kind all` and `--kind trap` give the same trap scenes.
@@ -37,15 +51,15 @@
 #include <string>
 #include <vector>
 
-#include "apfstar/geometry/shapes.hpp"
+#include "apfstar/geometry/obstacle.hpp"
 
 namespace apfstar {
 
-enum class SceneKind { kOpen, kTrap, kNearGoal, kNarrow, kClutter };
+enum class SceneKind { kOpen, kTrap, kNearGoal, kNarrow, kClutter, kCell };
 
 /// Every kind, in the order above.
 [[nodiscard]] const std::vector<SceneKind>& all_scene_kinds();
-/// "open", "trap", "near-goal", "narrow", "clutter".
+/// "open", "trap", "near-goal", "narrow", "clutter", "cell".
 [[nodiscard]] const char* to_string(SceneKind kind);
 /// The kind named `name`, or nothing.
 [[nodiscard]] std::optional<SceneKind> parse_scene_kind(const std::string& name);
@@ -64,6 +78,9 @@ struct SceneRules {
   double narrow_gap_max_m = 0.22;
   int clutter_min = 5;
   int clutter_max = 8;
+  double cell_table_min_m = 0.08;
+  double cell_table_max_m = 0.22;
+  double cell_path_clearance_m = 0.005;
 };
 
 struct GeneratedScene {
@@ -73,7 +90,8 @@ struct GeneratedScene {
   int index = 0;
   Joints start = Joints::Zero();
   Joints goal = Joints::Zero();
-  std::vector<Sphere> obstacles;
+  std::vector<Sphere> obstacles;  ///< the sphere kinds' obstacles
+  std::vector<Obstacle> cell;     ///< the cell kind's exact shapes, written after the spheres
 };
 
 /// Scene `index` of `kind` for `seed` (the IRB120). Never fails for the built-in rules (it
