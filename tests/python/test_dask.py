@@ -38,4 +38,4 @@ def test_dask_sweep_matches_apfstar_bench(tmp_path):
         return [[l[i] for i in keep] for l in lines]
 
     assert runs(tmp_path / "dask") == runs(tmp_path / "cli")
-    assert len(runs(tmp_path / "cli")) == 1 + 10 * 2
+    assert len(runs(tmp_path / "cli")) == 1 + 12 * 2  # 2 scenes of each of the 6 kinds, 2 planners
