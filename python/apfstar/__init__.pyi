@@ -94,7 +94,10 @@ class Scenario:
     def robot(self) -> Robot: ...
     @property
     def obstacles(self) -> Array:
-        """(n, 4): centre x, y, z and radius (m)."""
+        """(n, 4): centre x, y, z and radius (m) of the sphere obstacles."""
+    @property
+    def shapes(self) -> list[dict[str, Any]]:
+        """Every obstacle as the file format writes it (base frame, m); from_dict takes them back."""
     @property
     def tool(self) -> Optional[dict[str, float]]: ...
     @property

@@ -205,8 +205,20 @@ void register_scenario(py::module_& m) {
             return out;
           },
           "The sphere obstacles, shape (n, 4): centre x, y, z and radius (m); boxes and point sets as their "
-          "bounding spheres. (The exact cell shapes, cuboids, cylinders, capsules, planes and meshes, are planned "
-          "and checked with the scenario but not listed here yet.)")
+          "bounding spheres. Every obstacle, the cell shapes too, is in `shapes`.")
+      .def_property_readonly(
+          "shapes",
+          [](const ScenarioHandle& h) {
+            const py::object loads = py::module_::import("json").attr("loads");
+            py::list out;
+            for (const Obstacle& o : h.scenario.obstacles) out.append(loads(obstacle_json(o)));
+            return out;
+          },
+          "Every obstacle in the scenario's order as the file format writes it, in the robot's base frame: a dict "
+          "such as {'name': 'table', 'cuboid': {'center': [...], 'size': [...], 'orientation': [w, x, y, z]}} "
+          "(metres; a sphere {'center', 'radius'}, a cylinder or capsule {'from', 'to', 'radius'}, a plane "
+          "{'point', 'normal'}, a mesh {'vertices', 'triangles'} placed), so that Scenario.from_dict takes "
+          "the list back as `obstacles`.")
       .def_property_readonly(
           "tool",
           [](const ScenarioHandle& h) -> py::object {

@@ -277,6 +277,8 @@ std::string description(const GeneratedScene& s) {
 
 }  // namespace
 
+std::string obstacle_json(const Obstacle& obstacle) { return cell_obstacle_json(obstacle).dump(); }
+
 const std::vector<SceneKind>& all_scene_kinds() {
   static const std::vector<SceneKind> kinds = {SceneKind::kOpen,   SceneKind::kTrap,    SceneKind::kNearGoal,
                                                SceneKind::kNarrow, SceneKind::kClutter, SceneKind::kCell};
@@ -399,7 +401,7 @@ std::string scene_yaml(const GeneratedScene& s) {
     y += "  - {center: " + list(o.center_m.data(), 3) + ", radius: " + exact(o.radius_m) + "}\n";
   }
   // The cell's shapes as JSON flow mappings (YAML reads them as they are); numbers round-trip.
-  for (const Obstacle& o : s.cell) y += "  - " + cell_obstacle_json(o).dump() + "\n";
+  for (const Obstacle& o : s.cell) y += "  - " + obstacle_json(o) + "\n";
   return y;
 }
 

@@ -229,3 +229,22 @@ def test_wrong_types_raise_type_errors(experiment_2, call, tmp_path, monkeypatch
     monkeypatch.chdir(tmp_path)
     with pytest.raises(TypeError):
         call(experiment_2)
+
+
+def test_shapes_list_every_cell_obstacle_and_read_back_as_the_same_cell():
+    cell = apfstar.Scenario.load(str(SOURCE_DIR / "scenarios" / "cell-example.yaml"))
+    shapes = cell.shapes
+    assert len(shapes) == 9  # eight obstacles and the floor, in the file's order
+    assert shapes[0]["name"] == "table top" and "cuboid" in shapes[0]
+    np.testing.assert_allclose(shapes[0]["cuboid"]["size"], [0.30, 0.90, 0.02])
+    assert [s.get("name") for s in shapes][-1] == "floor" and "plane" in shapes[-1]
+    mesh = next(s for s in shapes if "mesh" in s)
+    assert mesh["name"] == "clamp block" and len(mesh["mesh"]["triangles"]) > 0
+    assert cell.obstacles.shape == (0, 4)  # no spheres in this cell
+    # From the dicts back: the same cell, judged by the clearance of seeded configurations.
+    back = apfstar.Scenario.from_dict({"start": {"joints": cell.start.tolist()}, "goal": {"joints": cell.goal.tolist()},
+                                       "obstacles": shapes})
+    rng = np.random.default_rng(3)
+    lim = cell.robot.limits
+    qs = rng.uniform(lim[:, 0], lim[:, 1], size=(500, 6))
+    np.testing.assert_allclose(back.clearance(qs), cell.clearance(qs), rtol=0, atol=1e-12)

@@ -103,6 +103,11 @@ struct GeneratedScene {
 [[nodiscard]] std::vector<GeneratedScene> generate_scenes(const std::vector<SceneKind>& kinds, int count,
                                                           std::uint64_t seed, const SceneRules& rules = {});
 
+/// One obstacle as a scenario file writes it (docs/file-formats.md): JSON text, which YAML also
+/// reads ({"name": ..., "cuboid": {"center": ..., "size": ..., "orientation": ...}}, a sphere's
+/// {"center", "radius"}, a mesh in place); numbers round-trip exactly.
+[[nodiscard]] std::string obstacle_json(const Obstacle& obstacle);
+
 /// The scenario file of a scene (INTERFACE.md's format, with `kind` and `description`), YAML
 /// with comments (the flange positions) or JSON; numbers round-trip exactly.
 [[nodiscard]] std::string scene_yaml(const GeneratedScene& scene);
