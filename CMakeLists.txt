@@ -40,6 +40,7 @@ find_package(PkgConfig REQUIRED)
 pkg_check_modules(URDFDOM REQUIRED IMPORTED_TARGET urdfdom)
 pkg_check_modules(TINYXML REQUIRED IMPORTED_TARGET tinyxml)  # urdfdom's XML reader, used directly too
 find_package(assimp REQUIRED)  # mesh files (src/io/mesh_file.cpp): STL, OBJ, PLY
+pkg_check_modules(HTTPLIB REQUIRED IMPORTED_TARGET cpp-httplib)  # apfstar serve (apps/apfstar/cmd_serve.cpp)
 
 # Warnings are errors, for our own targets only.
 set(APFSTAR_WARNINGS -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion -Werror)
@@ -130,7 +131,7 @@ include(GNUInstallDirs)
 # The command-line tool.
 file(GLOB APFSTAR_APP_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/apps/apfstar/*.cpp)
 add_executable(apfstar ${APFSTAR_APP_SOURCES})
-target_link_libraries(apfstar PRIVATE apfstar_lib apfstar_options CLI11::CLI11)
+target_link_libraries(apfstar PRIVATE apfstar_lib apfstar_options CLI11::CLI11 PkgConfig::HTTPLIB)
 # Where the tool finds its data (robots, the paper's scenarios): beside the installed binary
 # (../share/apfstar), else this source tree (apps/apfstar/data_dir.cpp).
 target_compile_definitions(apfstar PRIVATE APFSTAR_SOURCE_DIR="${PROJECT_SOURCE_DIR}"

@@ -9,7 +9,7 @@ packages=(
   libgtest-dev libgmock-dev libbenchmark-dev
   libfcl-dev libompl-dev liburdfdom-dev libtinyxml-dev
   librsvg2-bin clang-tidy clang-format
-  libassimp-dev
+  libassimp-dev libcpp-httplib-dev
   pybind11-dev python3-dev python3-numpy python3-pytest python3-distributed
 )
 if [ "${APFSTAR_BROWSER:-1}" = "1" ]; then

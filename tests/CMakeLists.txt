@@ -36,6 +36,9 @@ foreach(src ${APFSTAR_TEST_SOURCES})
   if(name MATCHES "^cli_")
     add_dependencies(${name} apfstar)
   endif()
+  if(name STREQUAL "cli_serve_test")
+    target_link_libraries(${name} PRIVATE PkgConfig::HTTPLIB)  # the HTTP client
+  endif()
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
 endforeach()
 

@@ -15,6 +15,7 @@
 #include "apfstar/registry/planners.hpp"
 #include "apfstar/viewer/view_page.hpp"
 #include "cli.hpp"
+#include "plan_run.hpp"
 
 namespace apfstar::cli {
 namespace {
@@ -66,17 +67,13 @@ int run(const Options& o) {
     if (eq == std::string::npos || eq == 0) throw InputError("--set: expected KEY=VALUE, got '" + kv + "'");
     apply(kv.substr(0, eq), kv.substr(eq + 1), "--set " + kv.substr(0, eq));
   }
-  const Problem problem = resolve_problem(scenario);
-  // The trajectory's sample count is capped (docs/errors.md, E-LIM-13): refused before planning.
-  check_trajectory_size(problem);
-  PipelineOptions options;
-  options.shorten = !o.raw;
-  const PipelineResult result = run_pipeline(problem, options);
+  PlanRun run = plan_scenario(scenario, o.scenario, overrides, !o.raw);
+  const Problem& problem = run.problem;
+  const PipelineResult& result = run.result;
   const PathMetrics& metrics = result.metrics;
   const PathMetrics& raw_metrics = result.raw;
-  nlohmann::json report = report_json(problem, result, o.scenario);
-  add_scenario_sources(report, scenario, overrides);
-  const bool success = result.success();
+  nlohmann::json& report = run.report;
+  const bool success = run.success;
   const std::optional<TimedPath>& timed = result.trajectory;
   const TimingSettings& timing = result.timing;
   // Exports beside the report (computed before anything is written: a failure writes nothing).

@@ -372,7 +372,8 @@ std::vector<Case> cases() {
        {"s.yaml: obstacles\\[0\\]\\.mesh\\.triangles\\[0\\]\\[2\\] \\(line 4\\): a vertex index must be a whole "
         "number from 0 to 2 \\(the 3 vertices\\), got 3 \\(obstacle 'part'\\)"}},
       {"E-MESH-11",
-       {{"s.yaml", scenario("obstacles:\n  - {mesh: {file: part.stl, vertices: [[0.5, 0, 0]], triangles: [[0, 0, 0]]}}\n")}},
+       {{"s.yaml",
+         scenario("obstacles:\n  - {mesh: {file: part.stl, vertices: [[0.5, 0, 0]], triangles: [[0, 0, 0]]}}\n")}},
        kPlan,
        2,
        {"s.yaml: obstacles\\[0\\]\\.mesh \\(line 4\\): give either 'file' \\(a mesh file\\) or 'vertices' and "
@@ -528,6 +529,20 @@ std::vector<Case> cases() {
        "ik --position 0.3,0,0.5 --quaternion 1,0,0,1",
        2,
        {"^apfstar: error: --quaternion: the quaternion has length 1.41421356, not 1: give a unit quaternion"}},
+      // ---- apfstar serve
+      {"E-SRV-01",
+       {},
+       "serve --host 10.1.2.3 --port 8080",
+       2,
+       {"^apfstar: error: --host 10.1.2.3: not a loopback address; the server has no authentication, so serving "
+        "other machines takes --allow-remote"}},
+      {"E-SRV-02",
+       {},
+       "serve --host 192.0.2.1 --allow-remote --port 8080",
+       2,
+       {"^apfstar: error: --host 192.0.2.1 --port 8080: cannot listen there \\(the port is in use, or the address is "
+        "not this machine's\\)"}},
+      {"E-SRV-03", {}, "serve --port 70000", 2, {"^apfstar: error: --port: must be between 0 and 65535, got 70000"}},
       // ---- paths for check --path
       {"E-PATH-01",
        {{"s.yaml", text(kOk)}, {"p.csv", text("a,b,c\n0,0,0,0,0,0\n")}},

@@ -1,0 +1,207 @@
+// apfstar serve: a local HTTP server (cpp-httplib) with a JSON API for scripts: GET /api/health,
+// POST /api/plan (a scenario as JSON in, the report `plan` writes out). Loopback by default; it
+// stops cleanly on SIGINT or SIGTERM. docs/server.md is the reference.
+#include <pthread.h>
+#include <signal.h>
+
+#include <atomic>
+#include <cstdio>
+#include <ctime>
+#include <memory>
+#include <nlohmann/json.hpp>
+#include <string>
+#include <thread>
+
+#include "apfstar/core/error.hpp"
+#include "apfstar/io/scenario_file.hpp"
+#include "cli.hpp"
+#include "plan_run.hpp"
+// Last: httplib.h brings <resolv.h>, whose macro _res breaks Eigen's headers included after it.
+#include <httplib.h>
+
+namespace apfstar::cli {
+namespace {
+
+struct Options {
+  std::string host = "127.0.0.1";
+  int port = 8080;
+  std::size_t max_body_bytes = std::size_t{8} << 20;
+  int max_in_flight = 2;
+  bool allow_remote = false;
+  bool quiet = false;
+};
+
+bool is_loopback(const std::string& host) { return host == "localhost" || host == "::1" || host.rfind("127.", 0) == 0; }
+
+void send_json(httplib::Response& res, int status, const nlohmann::json& body) {
+  res.status = status;
+  res.set_content(body.dump(2) + "\n", "application/json");
+}
+
+void send_error(httplib::Response& res, int status, const std::string& message) {
+  send_json(res, status, {{"error", message}, {"status", status}});
+}
+
+/// A request's scenario may not name files of the server's machine (a robot file, a mesh file):
+/// the built-in robot and meshes written in place only.
+void refuse_file_references(const nlohmann::json& scenario) {
+  if (!scenario.is_object()) throw InputError("request: the body must be a scenario as a JSON object");
+  if (scenario.contains("robot") && scenario["robot"] != "irb120") {
+    throw InputError(
+        "request: robot: the server plans for the built-in robot 'irb120' only (a request cannot name "
+        "files on the server)");
+  }
+  if (!scenario.contains("obstacles") || !scenario["obstacles"].is_array()) return;
+  for (std::size_t i = 0; i < scenario["obstacles"].size(); ++i) {
+    const nlohmann::json& o = scenario["obstacles"][i];
+    if (o.is_object() && o.contains("mesh") && o["mesh"].is_object() && o["mesh"].contains("file")) {
+      throw InputError("request: obstacles[" + std::to_string(i) +
+                       "].mesh.file: a request cannot name files on the server; give the mesh in place "
+                       "(vertices and triangles, docs/file-formats.md)");
+    }
+  }
+}
+
+/// Counts the plans running; a request past the limit is answered 503 at once.
+class InFlight {
+ public:
+  explicit InFlight(std::atomic<int>& count, int limit) : count_(count), admitted_(++count_ <= limit) {}
+  ~InFlight() { --count_; }
+  InFlight(const InFlight&) = delete;
+  InFlight& operator=(const InFlight&) = delete;
+  [[nodiscard]] bool admitted() const { return admitted_; }
+
+ private:
+  std::atomic<int>& count_;
+  bool admitted_;
+};
+
+void plan_request(const httplib::Request& req, httplib::Response& res, std::atomic<int>& in_flight, int limit) {
+  const InFlight slot(in_flight, limit);
+  if (!slot.admitted()) {
+    res.set_header("Retry-After", "1");
+    send_error(res, 503,
+               "busy: " + std::to_string(limit) + " plans are running (the limit, --max-in-flight); try again");
+    return;
+  }
+  try {
+    const nlohmann::json body = nlohmann::json::parse(req.body, nullptr, false);
+    if (body.is_discarded()) throw InputError("request: the body is not JSON (expected a scenario as a JSON object)");
+    refuse_file_references(body);
+    const Scenario scenario = parse_scenario_text(req.body, "request");
+    const PlanRun run = plan_scenario(scenario, "request", {}, true);
+    send_json(res, 200, run.report);
+  } catch (const InputError& e) {
+    send_error(res, 400, e.what());
+  } catch (const std::exception& e) {
+    send_error(res, 500, std::string("internal error: ") + e.what());
+  }
+}
+
+/// Waits for SIGINT or SIGTERM (blocked in every thread, see run()) and stops the server; returns
+/// when the server is done.
+void stop_on_signal(httplib::Server& server, const std::atomic<bool>& done, std::atomic<int>& signal_seen) {
+  sigset_t set;
+  sigemptyset(&set);
+  sigaddset(&set, SIGINT);
+  sigaddset(&set, SIGTERM);
+  const timespec wait{0, 200'000'000};
+  while (!done) {
+    const int s = sigtimedwait(&set, nullptr, &wait);
+    if (s == SIGINT || s == SIGTERM) {
+      signal_seen = s;
+      server.stop();
+      return;
+    }
+  }
+}
+
+int run(const Options& o) {
+  if (o.port < 0 || o.port > 65535)
+    throw InputError("--port: must be between 0 and 65535, got " + std::to_string(o.port));
+  if (o.max_in_flight < 1) throw InputError("--max-in-flight: must be at least 1");
+  if (!is_loopback(o.host) && !o.allow_remote) {
+    throw InputError("--host " + o.host +
+                     ": not a loopback address; the server has no authentication, so serving other machines takes "
+                     "--allow-remote");
+  }
+  // SIGINT and SIGTERM go to stop_on_signal's sigtimedwait: block them before any thread starts,
+  // so that every thread inherits the mask.
+  sigset_t set;
+  sigemptyset(&set);
+  sigaddset(&set, SIGINT);
+  sigaddset(&set, SIGTERM);
+  pthread_sigmask(SIG_BLOCK, &set, nullptr);
+
+  httplib::Server server;
+  std::atomic<int> in_flight{0};
+  server.set_payload_max_length(o.max_body_bytes);
+  server.set_error_handler(httplib::Server::HandlerWithResponse([&](const httplib::Request&, httplib::Response& res) {
+    if (!res.body.empty()) return httplib::Server::HandlerResponse::Unhandled;
+    const std::string why = res.status == 413 ? "the body is larger than the limit of " +
+                                                    std::to_string(o.max_body_bytes) + " bytes (--max-body-bytes)"
+                            : res.status == 404 ? "no such resource (GET /api/health, POST /api/plan)"
+                                                : "the request was refused (HTTP " + std::to_string(res.status) + ")";
+    send_error(res, res.status, why);
+    return httplib::Server::HandlerResponse::Handled;
+  }));
+  server.Get("/api/health", [&](const httplib::Request&, httplib::Response& res) {
+    send_json(res, 200,
+              {{"status", "ok"},
+               {"version", "0.1.0"},
+               {"in_flight", in_flight.load()},
+               {"max_in_flight", o.max_in_flight},
+               {"max_body_bytes", o.max_body_bytes}});
+  });
+  server.Post("/api/plan", [&](const httplib::Request& req, httplib::Response& res) {
+    plan_request(req, res, in_flight, o.max_in_flight);
+  });
+  server.Get("/", [](const httplib::Request&, httplib::Response& res) {
+    res.set_content(
+        "<!doctype html><meta charset=utf-8><title>apfstar serve</title><h1>apfstar serve</h1>"
+        "<p>GET <a href=/api/health>/api/health</a>; POST /api/plan with a scenario as JSON (docs/server.md).</p>",
+        "text/html; charset=utf-8");
+  });
+
+  const int port = o.port == 0 ? server.bind_to_any_port(o.host) : (server.bind_to_port(o.host, o.port) ? o.port : -1);
+  if (port < 0) {
+    throw InputError("--host " + o.host + " --port " + std::to_string(o.port) +
+                     ": cannot listen there (the port is in use, or the address is not this machine's)");
+  }
+  if (!is_loopback(o.host)) {
+    std::fprintf(stderr, "apfstar: warning: serving %s: any machine that reaches it can plan (no authentication)\n",
+                 o.host.c_str());
+  }
+  if (!o.quiet) {
+    std::printf("apfstar serve: listening on http://%s:%d/ (GET /api/health, POST /api/plan); Ctrl-C stops\n",
+                o.host.c_str(), port);
+    std::fflush(stdout);
+  }
+  std::atomic<bool> done{false};
+  std::atomic<int> signal_seen{0};
+  std::thread watcher([&] { stop_on_signal(server, done, signal_seen); });
+  const bool clean = server.listen_after_bind();
+  done = true;
+  watcher.join();
+  if (!o.quiet) std::printf("apfstar serve: stopped%s\n", signal_seen ? " (signal)" : "");
+  return clean || signal_seen ? kExitDone : kExitInternal;
+}
+
+}  // namespace
+
+void add_serve(CLI::App& app, Action& action) {
+  auto o = std::make_shared<Options>();
+  CLI::App* sub = app.add_subcommand(
+      "serve",
+      "A local HTTP server: GET /api/health, POST /api/plan (a scenario as JSON; answers the report `plan` writes, 400 "
+      "for bad input, 413 past --max-body-bytes, 503 past --max-in-flight); see docs/server.md");
+  sub->add_option("--host", o->host, "Address to listen on (loopback unless --allow-remote)")->capture_default_str();
+  sub->add_option("--port", o->port, "Port (0: any free one, printed)")->capture_default_str();
+  sub->add_option("--max-body-bytes", o->max_body_bytes, "Largest request body (413 beyond)")->capture_default_str();
+  sub->add_option("--max-in-flight", o->max_in_flight, "Plans at once (503 beyond)")->capture_default_str();
+  sub->add_flag("--allow-remote", o->allow_remote, "Listen on an address other machines reach (no authentication)");
+  sub->add_flag("--quiet", o->quiet, "Print nothing but errors");
+  sub->callback([o, &action] { action = [o] { return run(*o); }; });
+}
+
+}  // namespace apfstar::cli
