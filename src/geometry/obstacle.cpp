@@ -46,6 +46,24 @@ std::optional<Sphere> enclosing_sphere(const ObstacleShape& shape) noexcept {
                     shape);
 }
 
+Vec3 reference_point(const ObstacleShape& shape) noexcept {
+  return std::visit(Overloaded{
+                        [](const Sphere& s) -> Vec3 { return s.center_m; },
+                        [](const Cuboid& b) -> Vec3 { return b.center_m; },
+                        [](const Cylinder& c) -> Vec3 { return 0.5 * (c.from_m + c.to_m); },
+                        [](const Capsule& c) -> Vec3 { return 0.5 * (c.a_m + c.b_m); },
+                        [](const HalfSpace& h) -> Vec3 { return h.point_m; },
+                        [](const MeshShape& m) -> Vec3 { return m.mesh->bounding_sphere().center_m; },
+                    },
+                    shape);
+}
+
+ObstacleShape shape_at(const Obstacle& obstacle, double t_s) {
+  if (!obstacle.motion) return obstacle.shape;
+  const Vec3 reference = reference_point(obstacle.shape);
+  return moved(obstacle.shape, Mat3::Identity(), obstacle.motion->position_m(t_s, reference) - reference);
+}
+
 ObstacleShape moved(const ObstacleShape& shape, const Mat3& rotation, const Vec3& translation_m) {
   const auto point = [&](const Vec3& p) -> Vec3 { return rotation * p + translation_m; };
   return std::visit(Overloaded{

@@ -60,8 +60,8 @@ Capsule segment_shape(const Field& f) {
 ObstacleShape obstacle_shape(const Field& f, const std::string& folder) {
   static constexpr std::initializer_list<const char*> kForms = {"center",   "box",     "points", "cuboid",
                                                                 "cylinder", "capsule", "plane",  "mesh"};
-  f.only_keys(
-      {"center", "radius", "box", "points", "cuboid", "cylinder", "capsule", "plane", "mesh", "bounding", "name"});
+  f.only_keys({"center", "radius", "box", "points", "cuboid", "cylinder", "capsule", "plane", "mesh", "bounding",
+               "name", "motion"});
   int forms = 0;
   for (const char* k : kForms) forms += int(f.has(k));
   if (forms != 1 || (f.has("center") != f.has("radius"))) {
@@ -71,7 +71,7 @@ ObstacleShape obstacle_shape(const Field& f, const std::string& folder) {
   }
   if (f.has("mesh")) return mesh_shape(f, folder);
   if (f.has("box")) {
-    f.only_keys({"box", "name"});
+    f.only_keys({"box", "name", "motion"});
     const Field b = f["box"];
     b.only_keys({"min", "max"});
     const Box box{b["min"].point_m(), b["max"].point_m()};
@@ -86,7 +86,7 @@ ObstacleShape obstacle_shape(const Field& f, const std::string& folder) {
     return s;
   }
   if (f.has("points")) {
-    f.only_keys({"points", "name"});
+    f.only_keys({"points", "name", "motion"});
     const Field p = f["points"];
     const std::size_t n = p.size();
     if (n == 0) p.fail("expected at least one point");
@@ -99,7 +99,7 @@ ObstacleShape obstacle_shape(const Field& f, const std::string& folder) {
     return s;
   }
   if (f.has("cuboid")) {
-    f.only_keys({"cuboid", "name"});
+    f.only_keys({"cuboid", "name", "motion"});
     const Field c = f["cuboid"];
     c.only_keys({"center", "size", "orientation"});
     const Vec3 center = c["center"].point_m();
@@ -111,16 +111,16 @@ ObstacleShape obstacle_shape(const Field& f, const std::string& folder) {
     return Cuboid::from_quaternion(center, edges, q);
   }
   if (f.has("cylinder")) {
-    f.only_keys({"cylinder", "name"});
+    f.only_keys({"cylinder", "name", "motion"});
     const Capsule s = segment_shape(f["cylinder"]);
     return Cylinder{s.a_m, s.b_m, s.radius_m};
   }
   if (f.has("capsule")) {
-    f.only_keys({"capsule", "name"});
+    f.only_keys({"capsule", "name", "motion"});
     return segment_shape(f["capsule"]);
   }
   if (f.has("plane")) {
-    f.only_keys({"plane", "name"});
+    f.only_keys({"plane", "name", "motion"});
     const Field p = f["plane"];
     p.only_keys({"point", "normal"});
     const Vec3 point = p["point"].point_m();
@@ -129,8 +129,46 @@ ObstacleShape obstacle_shape(const Field& f, const std::string& folder) {
     if (!(normal.norm() > 1e-12)) p["normal"].fail("the normal has zero length: it names no side of the plane");
     return HalfSpace{point, normal.normalized()};
   }
-  f.only_keys({"center", "radius", "name"});
+  f.only_keys({"center", "radius", "name", "motion"});
   return Sphere{f["center"].point_m(), f["radius"].positive_length_m()};
+}
+
+/// The fastest an obstacle may move (m/s): a person walks at 1.5, a fast conveyor runs at 2.
+constexpr double kMaxObstacleSpeed_m_s = 10.0;
+
+/// `motion: {velocity: [...]}` or `motion: {waypoints: [{t, position}, ...]}` (obstacle_motion.hpp).
+ObstacleMotion motion(const Field& f) {
+  f.only_keys({"velocity", "waypoints"});
+  if (f.has("velocity") == f.has("waypoints")) {
+    f.fail("give exactly one of 'velocity' ([vx, vy, vz], m/s) or 'waypoints' ([{t, position}, ...])");
+  }
+  const auto too_fast = [&](const Field& where, double speed) {
+    if (speed <= kMaxObstacleSpeed_m_s) return;
+    std::ostringstream m;
+    m << "the obstacle would move at " << speed << " m/s, faster than the limit of " << kMaxObstacleSpeed_m_s << " m/s";
+    where.fail(m.str());
+  };
+  ObstacleMotion out;
+  if (f.has("velocity")) {
+    out.velocity_m_s = f["velocity"].vec3();
+    too_fast(f["velocity"], out.velocity_m_s.norm());
+    return out;
+  }
+  const Field w = f["waypoints"];
+  if (w.size() == 0) w.fail("expected at least one waypoint {t, position}");
+  for (std::size_t i = 0; i < w.size(); ++i) {
+    const Field p = w.at(i);
+    p.only_keys({"t", "position"});
+    MotionWaypoint m{p["t"].number(), p["position"].point_m()};
+    if (m.t_s < 0.0) p["t"].fail("a waypoint's time must be >= 0 s");
+    if (!out.waypoints.empty()) {
+      const MotionWaypoint& last = out.waypoints.back();
+      if (!(m.t_s > last.t_s)) p["t"].fail("the waypoints' times must increase");
+      too_fast(p, (m.position_m - last.position_m).norm() / (m.t_s - last.t_s));
+    }
+    out.waypoints.push_back(m);
+  }
+  return out;
 }
 
 /// One obstacle entry; an error inside a named one says its name.
@@ -140,6 +178,14 @@ Obstacle obstacle(const Field& f, const std::string& folder) {
   if (f.has("name")) o.name = f["name"].text();
   try {
     o.shape = obstacle_shape(f, folder);
+    if (f.has("motion")) {
+      if (std::holds_alternative<HalfSpace>(o.shape) || std::holds_alternative<MeshShape>(o.shape)) {
+        f["motion"].fail("a plane or a mesh cannot move: motion is for spheres, cuboids, cylinders and capsules");
+      }
+      o.motion = motion(f["motion"]);
+      // What every command sees: the obstacle where it is at t = 0 (a first waypoint places it).
+      o.shape = shape_at(o, 0.0);
+    }
   } catch (const InputError& e) {
     if (o.name.empty()) throw;
     throw InputError(std::string(e.what()) + " (obstacle '" + o.name + "')");
@@ -165,7 +211,12 @@ void to_base_frame(Scenario& s, const BasePose& base) {
     c->position_m = r * c->position_m + t;
     if (c->orientation) c->orientation = (base.orientation.conjugate() * *c->orientation).normalized();
   }
-  for (Obstacle& o : s.obstacles) o.shape = moved(o.shape, r, t);
+  for (Obstacle& o : s.obstacles) {
+    o.shape = moved(o.shape, r, t);
+    if (!o.motion) continue;
+    o.motion->velocity_m_s = r * o.motion->velocity_m_s;
+    for (MotionWaypoint& w : o.motion->waypoints) w.position_m = r * w.position_m + t;
+  }
 }
 
 ToolCapsule tool(const Field& f) {

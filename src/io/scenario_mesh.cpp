@@ -53,7 +53,7 @@ TriangleMesh inline_mesh(const Field& m, double scale) {
 /// `bounding: sphere` gives the paper's bounding sphere of the vertices instead (the smallest
 /// enclosing one, as for `points`).
 ObstacleShape mesh_shape(const Field& f, const std::string& folder) {
-  f.only_keys({"mesh", "bounding", "name"});
+  f.only_keys({"mesh", "bounding", "name", "motion"});
   const Field m = f["mesh"];
   m.only_keys({"file", "vertices", "triangles", "position", "orientation", "scale"});
   const bool in_place = m.has("vertices") || m.has("triangles");

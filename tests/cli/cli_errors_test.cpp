@@ -529,6 +529,34 @@ std::vector<Case> cases() {
        "ik --position 0.3,0,0.5 --quaternion 1,0,0,1",
        2,
        {"^apfstar: error: --quaternion: the quaternion has length 1.41421356, not 1: give a unit quaternion"}},
+      // ---- moving obstacles (motion:)
+      {"E-MOT-01",
+       {{"s.yaml", scenario("obstacles:\n  - {center: [0.5, 0.3, 0.5], radius: 0.05, motion: {}}\n")}},
+       kPlan,
+       2,
+       {"s.yaml: obstacles\\[0\\].motion \\(line 4\\): give exactly one of 'velocity' \\(\\[vx, vy, vz\\], m/s\\) or "
+        "'waypoints'"}},
+      {"E-MOT-02",
+       {{"s.yaml", scenario("obstacles:\n  - {center: [0.5, 0.3, 0.5], radius: 0.05, motion: {waypoints: [{t: 1, "
+                            "position: [0.5, 0.3, 0.5]}, {t: 1, position: [0.5, 0.2, 0.5]}]}}\n")}},
+       kPlan,
+       2,
+       {"s.yaml: obstacles\\[0\\].motion.waypoints\\[1\\].t \\(line 4\\): the waypoints' times must increase"}},
+      {"E-MOT-03",
+       {{"s.yaml", scenario("obstacles:\n  - {name: wall, plane: {point: [0, -0.6, 0], normal: [0, 1, 0]}, motion: "
+                            "{velocity: [0, 0.1, 0]}}\n")}},
+       kPlan,
+       2,
+       {"s.yaml: obstacles\\[0\\].motion \\(line 4\\): a plane or a mesh cannot move: motion is for spheres, cuboids, "
+        "cylinders and capsules \\(obstacle 'wall'\\)"}},
+      {"E-MOT-04",
+       {{"s.yaml",
+         scenario("obstacles:\n  - {center: [0.5, 0.3, 0.5], radius: 0.05, motion: {velocity: [0, 20, 0]}}\n")}},
+       kPlan,
+       2,
+       {"s.yaml: obstacles\\[0\\].motion.velocity \\(line 4\\): the obstacle would move at 20 m/s, faster than the "
+        "limit "
+        "of 10 m/s"}},
       // ---- apfstar serve
       {"E-SRV-01",
        {},

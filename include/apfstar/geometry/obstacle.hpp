@@ -11,6 +11,7 @@
 
 #include "apfstar/geometry/cell_distance.hpp"
 #include "apfstar/geometry/cell_shapes.hpp"
+#include "apfstar/geometry/obstacle_motion.hpp"
 #include "apfstar/geometry/shapes.hpp"
 #include "apfstar/geometry/triangle_mesh.hpp"
 
@@ -29,6 +30,8 @@ using ObstacleShape = std::variant<Sphere, Cuboid, Cylinder, Capsule, HalfSpace,
 struct Obstacle {
   ObstacleShape shape;
   std::string name;  ///< empty when the scenario gives none
+  /// How it moves in `apfstar simulate` (obstacle_motion.hpp); none: it stands still.
+  std::optional<ObstacleMotion> motion = std::nullopt;
 };
 
 /// Spheres as unnamed obstacles (the paper's scenes).
@@ -43,6 +46,13 @@ struct Obstacle {
 /// The smallest sphere this module knows around the shape (exact for spheres, capsules, cuboids
 /// and cylinders; a mesh's from MeshObstacle), or none for an unbounded half-space.
 [[nodiscard]] std::optional<Sphere> enclosing_sphere(const ObstacleShape& shape) noexcept;
+
+/// The point a motion moves (obstacle_motion.hpp): a sphere's or cuboid's centre, a cylinder's or
+/// capsule's axis midpoint, a half-space's point, a mesh's bounding-sphere centre.
+[[nodiscard]] Vec3 reference_point(const ObstacleShape& shape) noexcept;
+
+/// The obstacle's shape at time t_s: translated by its motion (the shape itself when it has none).
+[[nodiscard]] ObstacleShape shape_at(const Obstacle& obstacle, double t_s);
 
 /// The shape after the rigid motion x -> rotation x + translation_m (rotation orthonormal with
 /// determinant +1): a robot mounted in a cell sees the cell this way in its base frame, and a
