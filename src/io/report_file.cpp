@@ -76,6 +76,7 @@ nlohmann::json report_json(const Problem& problem, const PlanResult& result, con
   r["goal_position"] = {problem.goal_position_m.x(), problem.goal_position_m.y(), problem.goal_position_m.z()};
   r["iterations"] = result.iterations;
   r["local_minima"] = result.local_minima;
+  r["astar_escapes"] = result.astar_escapes;
   r["planning_time_s"] = result.planning_time_s;
   r["raw_path_length_m"] = metrics.path_length_m;
   put_path(r, metrics, result.path);

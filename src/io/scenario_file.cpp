@@ -222,6 +222,11 @@ void apply_setting(PlannerSettings& s, const SettingKey& k, const Field& f) {
           f.fail("unknown planner '" + v + "' (known: " + list + ")");
         }
       }
+      if (std::string(k.key) == "variant") {
+        // The variant sets the departure switches (settings.hpp's apply_variant).
+        if (!apply_variant(s, v)) f.fail("unknown variant '" + v + "' (known: robust, paper)");
+        return;
+      }
       k.text(s) = v;
       return;
     }
@@ -270,13 +275,19 @@ std::string known_keys() {
 
 void planner(const Field& f, PlannerSettings& s) {
   f.require_map();
-  for (const auto& kv : f.node()) {
-    const std::string key = f.key_text(kv.first);
-    const SettingKey* k = find_key(key);
-    const Field child(f.file(), f.path() + "." + key, kv.second);
-    if (!k)
-      Field(f.file(), f.path() + "." + key, kv.first).fail("unknown key '" + key + "' (allowed: " + known_keys() + ")");
-    apply_setting(s, *k, child);
+  // `variant` first, wherever it stands: it sets the departure switches' defaults, which the
+  // section's explicit switches then override.
+  for (const bool variant_pass : {true, false}) {
+    for (const auto& kv : f.node()) {
+      const std::string key = f.key_text(kv.first);
+      if ((key == "variant") != variant_pass) continue;
+      const SettingKey* k = find_key(key);
+      const Field child(f.file(), f.path() + "." + key, kv.second);
+      if (!k)
+        Field(f.file(), f.path() + "." + key, kv.first)
+            .fail("unknown key '" + key + "' (allowed: " + known_keys() + ")");
+      apply_setting(s, *k, child);
+    }
   }
 }
 

@@ -3,11 +3,20 @@
 
 #include <cmath>
 
+#include "apfstar/kinematics/inverse.hpp"
 #include "apfstar/kinematics/jacobian.hpp"
 #include "apfstar/planning/planner.hpp"
 #include "planner_common.hpp"
 
 namespace apfstar {
+namespace {
+
+/// The classical APF's Cartesian step (classical_jacobian off) per radian of lambda: 3.5 mm for
+/// lambda = 2 deg, the step of the paper's Table 4 (1.363 m in 356 iterations, 3.8 mm each). The
+/// paper prints no update for its classical APF; the step is fixed, as its normalised one.
+constexpr double kCartesianStepPerRad_m = 0.1;
+
+}  // namespace
 
 Joints limited_step(const Robot& robot, const Joints& q, const Joints& direction, double step_rad) {
   constexpr double kAtLimit_rad = 1e-12;
@@ -47,6 +56,7 @@ LocalMinimumRule local_minimum_rule(const PlannerSettings& s) {
       static_cast<int>(std::clamp<std::int64_t>(s.descent.local_minimum_window, 2, LocalMinimumRule::kMaxWindow));
   r.progress = s.descent.local_minimum_progress;
   r.decrease = s.descent.local_minimum_decrease;
+  r.relative_to_path = !s.descent.normalised_step;  // the step length varies
   return r;
 }
 
@@ -95,8 +105,24 @@ PlanResult plan_apf(const Problem& problem) {
                   std::string(budget.time_spent() ? "ran out of time " : "ran out of iterations ") +
                       detail::where_text(budget.iterations(), error));
     }
-    const Joints tau = classical_joint_force(fk, field, q);  // Jacobian transpose
-    const Joints next = limited_step(model.robot(), q, tau, step);
+    Joints next = q;
+    if (s.descent.classical_jacobian) {
+      const Joints tau = classical_joint_force(fk, field, q);  // Jacobian transpose
+      next = limited_step(model.robot(), q, tau, step);
+    } else {  // the paper: a Cartesian step of the flange along F, then IK (docs/planners.md)
+      const Vec3 f = field.force(x);
+      const double f_norm = f.norm();
+      if (f_norm > 0.0) {
+        const Vec3 x_next = x + (kCartesianStepPerRad_m * step / f_norm) * f;
+        const std::vector<Joints> ik = solve_position(model.robot(), x_next, q);  // nearest q first
+        if (ik.empty()) {
+          return stop(PlanStatus::kBlocked, "blocked " + detail::where_text(budget.iterations(), error) +
+                                                ": the next Cartesian point has no inverse-kinematics solution "
+                                                "within the joint limits");
+        }
+        next = ik.front();
+      }
+    }
     if (next == q) {
       r.local_minima = 1;
       return stop(PlanStatus::kLocalMinimum, "stopped where the forces balance " +

@@ -199,7 +199,9 @@ PlanResult plan_apf_astar(const Problem& problem) {
   for (;;) {
     const DescentStop stop = apf.descend(r.path, budget);
     if (stop.kind == DescentStop::Kind::kGoal) {
-      std::string m = "reached the goal configuration after " + std::to_string(budget.iterations()) + " iterations";
+      std::string m =
+          std::string(s.descent.straight_line_finish ? "reached the goal configuration" : "reached the target") +
+          " after " + std::to_string(budget.iterations()) + " iterations";
       if (r.local_minima > 0) {
         m += ", escaping " + std::to_string(r.local_minima) + " local minim" + (r.local_minima == 1 ? "um" : "a") +
              " by A* toward " + std::to_string(targets_tried) + " virtual target" + (targets_tried == 1 ? "" : "s");
@@ -243,6 +245,7 @@ PlanResult plan_apf_astar(const Problem& problem) {
       switch (o.status) {
         case AStarOutcome::Status::kReached:
           escaped = true;
+          ++r.astar_escapes;
           break;
         case AStarOutcome::Status::kBudget:
           return done(detail::budget_status(budget), stuck_text + where() + "; " + escape_summary() + " ran out of " +

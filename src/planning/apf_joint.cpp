@@ -1,4 +1,5 @@
 // The modified APF in joint space (Eqs. 18-21), and `apf-joint`: that descent alone.
+#include <algorithm>
 #include <limits>
 
 #include "apfstar/planning/apf.hpp"
@@ -14,7 +15,9 @@ ModifiedApf::ModifiedApf(const Problem& problem)
       rule_(local_minimum_rule(problem.settings)),
       motion_(motion_settings(problem.settings)),
       step_rad_(deg_to_rad(problem.settings.descent.step_deg)),
-      min_step_rad_(std::min(step_rad_, deg_to_rad(problem.settings.astar.step_deg))) {}
+      min_step_rad_(std::min(step_rad_, deg_to_rad(problem.settings.astar.step_deg))),
+      normalised_(problem.settings.descent.normalised_step),
+      finish_(problem.settings.descent.straight_line_finish) {}
 
 bool ModifiedApf::try_goal(std::vector<Joints>& path) const {
   const Joints& q = path.back();
@@ -33,7 +36,13 @@ DescentStop ModifiedApf::descend(std::vector<Joints>& path, PlanBudget& budget) 
   Joints gradient;
   std::int64_t since_try = std::numeric_limits<std::int64_t>::max();  // try at once
   for (;;) {
-    if (connect_.due(since_try, q, problem_->goal)) {
+    if (!finish_) {  // the paper's finish: the flange within the goal tolerance
+      const double error_m = (model.kinematics().flange_position(q) - problem_->goal_position_m).norm();
+      if (error_m <= problem_->settings.goal_tolerance_m) {
+        out.kind = DescentStop::Kind::kGoal;
+        return out;
+      }
+    } else if (connect_.due(since_try, q, problem_->goal)) {
       since_try = 0;
       if (try_goal(path)) {
         out.kind = DescentStop::Kind::kGoal;
@@ -49,9 +58,11 @@ DescentStop ModifiedApf::descend(std::vector<Joints>& path, PlanBudget& budget) 
       out.kind = DescentStop::Kind::kBudget;
       return out;
     }
-    // Descend (the paper's Eq. 11 sign slip resolved): q - lambda grad U / |grad U|.
+    // Descend (the paper's Eq. 11 sign slip resolved): q - lambda grad U / |grad U|, or the
+    // paper's unnormalised q - lambda grad U.
     const Joints direction = -gradient;
-    double step = step_rad_;
+    double step = normalised_ ? step_rad_ : step_rad_ * gradient.norm();
+    const double min_step = std::min(min_step_rad_, step);
     for (;;) {
       const Joints next = limited_step(robot, q, direction, step);
       if (next == q) {  // every joint the gradient moves is pinned at a limit
@@ -64,7 +75,7 @@ DescentStop ModifiedApf::descend(std::vector<Joints>& path, PlanBudget& budget) 
         break;
       }
       step *= 0.5;
-      if (step < min_step_rad_ * (1.0 - 1e-9)) {
+      if (step < min_step * (1.0 - 1e-9)) {
         out.kind = DescentStop::Kind::kBlocked;
         out.blocking = check.stop_pair;
         return out;
@@ -89,7 +100,8 @@ PlanResult plan_apf_joint(const Problem& problem) {
   switch (stop.kind) {
     case DescentStop::Kind::kGoal:
       r.status = PlanStatus::kReached;
-      r.message = "reached the goal configuration " + where + " (straight-line finish)";
+      r.message = s.descent.straight_line_finish ? "reached the goal configuration " + where + " (straight-line finish)"
+                                                 : "reached the target " + where;
       break;
     case DescentStop::Kind::kLocalMinimum:
       r.status = PlanStatus::kLocalMinimum;

@@ -30,7 +30,8 @@ AStarSettings astar_settings(const PlannerSettings& s) {
   a.weight = s.astar.weight;
   a.full_neighbourhood = s.astar.full_neighbourhood;
   a.max_expansions = s.astar.max_expansions;
-  a.connect = goal_connect_rule(s);
+  // The straight segment to the target (analytic expansion) is part of the straight-line finish.
+  a.connect = s.descent.straight_line_finish ? goal_connect_rule(s) : GoalConnectRule{0, 0.0};
   a.motion = motion_settings(s);
   return a;
 }

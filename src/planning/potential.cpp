@@ -4,6 +4,7 @@
 #include <cmath>
 #include <limits>
 #include <utility>
+#include <variant>
 
 #include "apfstar/geometry/distance.hpp"
 #include "apfstar/kinematics/jacobian.hpp"
@@ -34,6 +35,13 @@ void add_point_gradient(const ForwardKinematics& fk, const FrameSet& frames, int
   }
 }
 
+/// What the paper's centre distance adds to a surface distance: the sphere's radius (a shape
+/// with no centre adds nothing; it keeps its surface distance).
+double centre_offset_m(const ObstacleShape& shape) {
+  const Sphere* sphere = std::get_if<Sphere>(&shape);
+  return sphere ? sphere->radius_m : 0.0;
+}
+
 }  // namespace
 
 // ---- Classical field (Eqs. 7-14) ----------------------------------------------------------
@@ -46,7 +54,8 @@ double CartesianPotential::value(const Vec3& x) const {
   double u = 0.5 * params_.k_attractive * (x - target_m_).squaredNorm();  // Eq. (7)
   const Capsule point{x, x, 0.0};
   for (const Obstacle& o : obstacles_) {  // Eqs. (8)-(9)
-    const double d = capsule_obstacle_distance(point, o.shape).distance_m;
+    const double d = capsule_obstacle_distance(point, o.shape).distance_m +
+                     (params_.surface_distances ? 0.0 : centre_offset_m(o.shape));
     if (d <= params_.influence_m) u += repulsion(d, params_).value;
   }
   return u;
@@ -59,8 +68,9 @@ Vec3 CartesianPotential::force(const Vec3& x) const {
     // For a sphere, d = |x - c| - r and grad d = (x - c) / |x - c|; for the other shapes the
     // outward normal at the nearest surface point is grad d (cell_distance.hpp).
     const CellDistance cd = capsule_obstacle_distance(point, o.shape);
-    if (cd.distance_m > params_.influence_m) continue;
-    f -= repulsion(cd.distance_m, params_).slope * cd.normal;  // k_r (1/d - 1/d_o) / d^2 * grad d
+    const double d = cd.distance_m + (params_.surface_distances ? 0.0 : centre_offset_m(o.shape));
+    if (d > params_.influence_m) continue;
+    f -= repulsion(d, params_).slope * cd.normal;  // k_r (1/d - 1/d_o) / d^2 * grad d
   }
   return f;  // Eq. (14)
 }
@@ -99,11 +109,23 @@ double JointPotential::evaluate(const Joints& q, Joints* gradient) const {
   // The pair terms of Eq. (20): pairs beyond d_o are rejected by the pair loop's bound or its
   // cheap distance; only a pair inside d_o pays for its closest points. A static shape (obstacle,
   // base column) gets no gradient.
+  // With repel_links off the obstacles repel the flange point only (below), not the capsules.
   const auto limit = [&](const PairIndex& pair) {
-    return pair.kind == ClosestPair::Kind::kSelf && !p.repel_self ? -std::numeric_limits<double>::infinity()
-                                                                  : p.influence_m;
+    const bool off = pair.kind == ClosestPair::Kind::kSelf ? !p.repel_self : !p.repel_links;
+    return off ? -std::numeric_limits<double>::infinity() : p.influence_m;
   };
-  model_->for_each_pair(g, limit, [&](const PairIndex& pair, double d) {
+  // Centre distances (the paper's Eq. 21) add the radii to the surface distance: the capsule's
+  // (to its axis) and the sphere's (to its centre); the gradient is the same.
+  const auto centre_offset = [&](const PairIndex& pair) {
+    if (p.surface_distances) return 0.0;
+    const double own = g.capsules[pair.capsule].radius_m;
+    return pair.kind == ClosestPair::Kind::kSelf
+               ? own + g.capsules[pair.other].radius_m
+               : own + centre_offset_m(model_->obstacles()[static_cast<std::size_t>(pair.other)].shape);
+  };
+  model_->for_each_pair(g, limit, [&](const PairIndex& pair, double surface_d) {
+    if (surface_d > p.influence_m) return;
+    const double d = surface_d + centre_offset(pair);
     if (d > p.influence_m) return;
     const Repulsion r = repulsion(d, p);
     pair_sum += r.value;
@@ -136,6 +158,20 @@ double JointPotential::evaluate(const Joints& q, Joints* gradient) const {
       }
     }
   });
+  if (!p.repel_links) {  // Eqs. (20)-(21) as printed: the obstacles repel the flange point X(q)
+    const Vec3& x = frames[kDof].origin_m;
+    const Capsule point{x, x, 0.0};
+    for (const Obstacle& o : model_->obstacles()) {
+      const CellDistance cd = capsule_obstacle_distance(point, o.shape);
+      const double d = cd.distance_m + (p.surface_distances ? 0.0 : centre_offset_m(o.shape));
+      if (d > p.influence_m) continue;
+      const Repulsion r = repulsion(d, p);
+      pair_sum += r.value;
+      if constexpr (kWithGradient) {
+        add_point_gradient(model_->kinematics(), frames, kDof, x, cd.normal, r.slope, pair_grad);
+      }
+    }
+  }
   const double u = u_att + rho * pair_sum;
 
   if constexpr (kWithGradient) {

@@ -8,6 +8,29 @@ namespace {
 
 }  // namespace
 
+bool apply_variant(PlannerSettings& s, const std::string& variant) {
+  const bool robust = variant == kVariantRobust;
+  if (!robust && variant != kVariantPaper) return false;
+  const PlannerSettings defaults;  // the robust values are the defaults
+  s.variant = variant;
+  s.field.surface_distances = robust;
+  s.field.repel_links = robust;
+  s.field.repel_self = robust;
+  s.descent.normalised_step = robust;
+  s.descent.classical_jacobian = robust;
+  s.descent.straight_line_finish = robust;
+  s.astar.full_neighbourhood = !robust;
+  s.astar.weight = robust ? defaults.astar.weight : 1.0;
+  return true;
+}
+
+const std::vector<std::string>& variant_departure_keys() {
+  static const std::vector<std::string> keys = {"surface_distances", "repel_links",         "repel_self",
+                                                "normalised_step",   "classical_jacobian",  "astar_full_neighbourhood",
+                                                "astar_weight",      "straight_line_finish"};
+  return keys;
+}
+
 const std::vector<SettingKey>& planner_setting_keys() {
   using K = SettingKey::Kind;
   constexpr double kBig = 1e12;
@@ -35,6 +58,11 @@ const std::vector<SettingKey>& planner_setting_keys() {
     SettingKey name{"name", K::kText, 0, 0, "planner name"};
     name.text = APFSTAR_MEMBER(name);
     k.push_back(name);
+    SettingKey variant{"variant", K::kText, 0, 0,
+                       "robust (default) or paper: sets every departure switch to that variant's value "
+                       "(docs/planners.md, \"Variants\"); switches given after it override"};
+    variant.text = APFSTAR_MEMBER(variant);
+    k.push_back(variant);
     real("k_attractive", APFSTAR_MEMBER(field.k_attractive), 0, kBig, "k_a, attractive gain (Eqs. 7, 18)");
     real("k_joint", APFSTAR_MEMBER(field.k_joint), 0, kBig, "k_j, joint-space attractive gain (Eq. 18)");
     real("k_repulsive", APFSTAR_MEMBER(field.k_repulsive), 0, kBig, "k_r, repulsive gain (Eqs. 9, 20)");
@@ -54,6 +82,16 @@ const std::vector<SettingKey>& planner_setting_keys() {
          "distance to the goal position that counts as reached (m)");
     boolean("repel_self", APFSTAR_MEMBER(field.repel_self),
             "1: the modified field also repels the robot's self-collision pairs; 0: obstacles only");
+    boolean("surface_distances", APFSTAR_MEMBER(field.surface_distances),
+            "1: repulsion distances from obstacle surfaces; 0: from obstacle centres (Eqs. 9, 21, the paper)");
+    boolean("repel_links", APFSTAR_MEMBER(field.repel_links),
+            "1: the modified repulsion acts on every link capsule; 0: on the flange only (Eq. 20, the paper)");
+    boolean("normalised_step", APFSTAR_MEMBER(descent.normalised_step),
+            "1: fixed step lambda grad U / |grad U|; 0: the paper's unnormalised step lambda grad U");
+    boolean("classical_jacobian", APFSTAR_MEMBER(descent.classical_jacobian),
+            "classical apf: 1 Jacobian-transpose joint step; 0 Cartesian step then inverse kinematics (the paper)");
+    boolean("straight_line_finish", APFSTAR_MEMBER(descent.straight_line_finish),
+            "1: try certified straight segments to the goal (and to A*'s target); 0: none (the paper)");
     integer("local_minimum_window", APFSTAR_MEMBER(descent.local_minimum_window), 2, 64,
             "W: APF steps over which the local-minimum rule judges progress");
     real("local_minimum_progress", APFSTAR_MEMBER(descent.local_minimum_progress), 0, 1,

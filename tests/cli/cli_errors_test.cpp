@@ -303,6 +303,11 @@ std::vector<Case> cases() {
        kPlan,
        2,
        {"s.yaml: floor \\(line 3\\): expected true or false, got 'maybe'"}},
+      {"E-SCN-31",
+       {{"s.yaml", scenario("planner: {variant: faithful}\n")}},
+       kPlan,
+       2,
+       {"s.yaml: planner.variant \\(line 3\\): unknown variant 'faithful' \\(known: robust, paper\\)"}},
       // ---- mesh obstacles (io/mesh_file.hpp)
       {"E-MESH-01",
        {{"s.yaml", mesh_scenario("part.stl")}},

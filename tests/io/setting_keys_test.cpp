@@ -34,7 +34,7 @@ TEST(SettingKeys, EachKeyHasExactlyOneAccessorAndAUniqueName) {
                           (k.unsigned_integer != nullptr) + (k.boolean != nullptr);
     EXPECT_EQ(accessors, 1) << k.key;
   }
-  EXPECT_EQ(names.size(), 34u) << "the keys of docs/file-formats.md and docs/planners.md";
+  EXPECT_EQ(names.size(), 40u) << "the keys of docs/file-formats.md and docs/planners.md";
 }
 
 TEST(SettingKeys, EachKeyChangesItsOwnValueAndNoOther) {
@@ -61,7 +61,9 @@ TEST(SettingKeys, EachKeyChangesItsOwnValueAndNoOther) {
 }
 
 TEST(SettingKeys, SwitchesTakeZeroOneFalseTrueAndNothingElse) {
-  for (const char* key : {"repel_self", "astar_full_neighbourhood", "ompl_simplify", "ompl_first_solution"}) {
+  for (const char* key :
+       {"repel_self", "astar_full_neighbourhood", "ompl_simplify", "ompl_first_solution", "surface_distances",
+        "repel_links", "normalised_step", "classical_jacobian", "straight_line_finish"}) {
     PlannerSettings s;
     const SettingKey* k = nullptr;
     for (const SettingKey& c : planner_setting_keys()) {

@@ -45,7 +45,8 @@ struct GoalConnectRule {
 /// Why a modified-APF descent stopped.
 struct DescentStop {
   enum class Kind {
-    kGoal,          ///< the goal configuration was appended through a certified segment
+    kGoal,          ///< the goal configuration was appended through a certified segment (with the
+                    ///< straight-line finish off: the flange came within goal_tolerance_m of the goal)
     kLocalMinimum,  ///< the local-minimum rule fired (or the gradient vanished)
     kBlocked,       ///< even the smallest step along -grad U collides
     kBudget,        ///< iterations or time spent
@@ -55,7 +56,8 @@ struct DescentStop {
 };
 
 /// The modified APF (Eqs. 18-21) from a configuration: q_{i+1} = q_i - lambda grad U / |grad U|
-/// (lambda = step_deg; descending, see potential.hpp), limited_step for the joint limits, every
+/// (lambda = step_deg; descending, see potential.hpp; with normalised_step off the paper's
+/// q_i - lambda grad U), limited_step for the joint limits, every
 /// step certified by check_segment. A step that collides is retried at half length down to mu
 /// (astar_step_deg); if that collides too the descent is blocked.
 class ModifiedApf {
@@ -78,6 +80,8 @@ class ModifiedApf {
   MotionCheckSettings motion_;
   double step_rad_;
   double min_step_rad_;
+  bool normalised_;  ///< DescentSettings::normalised_step
+  bool finish_;      ///< DescentSettings::straight_line_finish
 };
 
 }  // namespace apfstar

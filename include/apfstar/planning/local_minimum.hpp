@@ -22,6 +22,9 @@ struct LocalMinimumRule {
   int window = 10;         ///< W, in steps (2..kMaxWindow)
   double progress = 0.25;  ///< fraction of W * lambda
   double decrease = 1e-3;  ///< relative fall of the potential over the window
+  /// true (the unnormalised step, whose length varies): test (a) compares the net displacement
+  /// with `progress` times the joint path walked over the window instead of W * lambda.
+  bool relative_to_path = false;
 };
 
 class LocalMinimumDetector {
@@ -41,6 +44,7 @@ class LocalMinimumDetector {
   double min_displacement_rad_;
   std::array<Joints, LocalMinimumRule::kMaxWindow + 1> q_{};
   std::array<double, LocalMinimumRule::kMaxWindow + 1> u_{};
+  std::array<double, LocalMinimumRule::kMaxWindow + 1> walked_rad_{};  ///< joint path walked so far
   int count_ = 0;
   bool oscillating_ = false;
 };

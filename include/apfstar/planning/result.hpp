@@ -28,6 +28,7 @@ struct PlanResult {
   std::vector<Joints> path;
   std::int64_t iterations = 0;   ///< APF steps plus A* expansions
   int local_minima = 0;          ///< detected (and, for apf-astar, escaped) local minima
+  int astar_escapes = 0;         ///< apf-astar: A* searches that reached their virtual target
   double planning_time_s = 0.0;  ///< planning alone
   std::string message;           ///< one sentence: what happened, where and why it stopped
 

@@ -30,6 +30,12 @@ struct FieldSettings {
   double influence_m = 0.15;         ///< d_o: surface distance below which a pair repels
   double safe_distance_power = 2.0;  ///< n of the safe-distance factor d(X - X_t)^n (Eq. 20)
   bool repel_self = true;            ///< self-collision pairs repel too (modified field only)
+  /// true: repulsion distances from the obstacle surfaces; false: from the obstacle centres, as
+  /// Eqs. (9) and (21) print (a shape with no centre, not a sphere, keeps its surface distance).
+  bool surface_distances = true;
+  /// true: the modified repulsion acts on every link capsule; false: on the flange point only
+  /// (Eqs. 20-21, the paper's end effector).
+  bool repel_links = true;
 };
 
 /// The gradient descent of both APF planners and its stopping rules (docs/planners.md).
@@ -45,6 +51,16 @@ struct DescentSettings {
   std::int64_t goal_check_every = 10;
   /// ...and at every iteration within this joint distance (max norm, deg) of the goal.
   double goal_check_radius_deg = 10.0;
+  /// false: no straight-line finish (nor A*'s straight segment to its target); the descent
+  /// reaches the goal when the flange is within goal_tolerance_m of it, as the paper's does.
+  bool straight_line_finish = true;
+  /// true: q -= lambda grad U / |grad U| (a fixed step); false: q -= lambda grad U, the paper's
+  /// unnormalised step (lambda in rad per unit of gradient).
+  bool normalised_step = true;
+  /// Classical APF: true maps the Cartesian force to joint space by the Jacobian transpose; false
+  /// steps the flange in Cartesian space, X += lambda F (1 m per rad of lambda), then inverse
+  /// kinematics (the solution nearest the current joints), as the paper does.
+  bool classical_jacobian = true;
 };
 
 /// The joint-space A* (Eqs. 22-23): the `astar` planner, and the hybrid's escapes.
@@ -97,9 +113,17 @@ struct TrajectorySettings {
   double sample_rate_hz = 250.0;  ///< trajectory samples per second (trajectory.csv, .json)
 };
 
+/// The two method variants (docs/planners.md, "Variants"): `robust` (default) is our method,
+/// `paper` the paper as printed (its slips corrected only where it cannot run otherwise).
+inline constexpr const char* kVariantRobust = "robust";
+inline constexpr const char* kVariantPaper = "paper";
+
 struct PlannerSettings {
   std::string name = "apf-astar";  ///< one of registry/planners.hpp's planner_names()
-  std::uint64_t seed = 1;          ///< of every random choice (planners, shortcuts)
+  /// `robust` or `paper`: setting it sets every departure switch to that variant's value
+  /// (apply_variant); switches given explicitly afterwards override it.
+  std::string variant = kVariantRobust;
+  std::uint64_t seed = 1;  ///< of every random choice (planners, shortcuts)
   /// Keep at least this much clearance on every returned segment (0: touching is the limit).
   /// 5 mm by default, a margin for a real cell (docs/planners.md, "Safety defaults"); the paper's
   /// scenarios set 0, the paper's.
@@ -133,6 +157,16 @@ struct SettingKey {
   /// A switch: 0 or 1 in files (as before it was a bool), also true or false.
   bool& (*boolean)(PlannerSettings&) = nullptr;
 };
+
+/// Sets `variant` and every setting in which the robust method departs from the paper to that
+/// variant's value: surface_distances, repel_links, repel_self, normalised_step,
+/// classical_jacobian, straight_line_finish (robust 1, paper 0), astar_full_neighbourhood (robust 0,
+/// paper 1) and astar_weight (robust 10, paper 1). Returns false (nothing changed) for an unknown
+/// variant.
+bool apply_variant(PlannerSettings& settings, const std::string& variant);
+
+/// The keys that apply_variant sets, in the order of the ablation table (docs/planners.md).
+[[nodiscard]] const std::vector<std::string>& variant_departure_keys();
 
 /// Every key of the scenario's `planner` section.
 [[nodiscard]] const std::vector<SettingKey>& planner_setting_keys();
