@@ -1,4 +1,5 @@
-// apfstar paper: the paper's experiments (Tables 4 and 5), our numbers beside the paper's.
+// apfstar paper: the paper's experiments (Tables 4 and 5) and the constructed trap scene, in both
+// variants (robust, paper), our numbers beside the paper's and whether each printed claim holds.
 #include <algorithm>
 #include <cstdio>
 #include <filesystem>
@@ -6,12 +7,14 @@
 #include <memory>
 #include <nlohmann/json.hpp>
 #include <sstream>
+#include <stdexcept>
 
 #include "apfstar/core/error.hpp"
 #include "apfstar/io/atomic_file.hpp"
 #include "apfstar/io/report_file.hpp"
 #include "apfstar/io/scenario_file.hpp"
 #include "apfstar/io/scenario_problem.hpp"
+#include "apfstar/pipeline/pipeline.hpp"
 #include "apfstar/planning/planner.hpp"
 #include "apfstar/registry/planners.hpp"
 #include "apfstar/viewer/path_figure.hpp"
@@ -28,30 +31,40 @@ struct Options {
   bool quiet = false;
 };
 
-/// One planner on one scenario: the first run's result, and the median planning time of all.
+/// One planner on one scenario in one variant: the first run's result (through the pipeline, for
+/// the final path), and the median planning time of all.
 struct Run {
   std::string scenario;
+  std::string experiment;
+  std::string variant;
   Scenario spec;
   Problem problem;
   PlanResult result;
-  PathMetrics metrics;
+  PathMetrics metrics;               ///< the planner's own path
+  double final_path_length_m = 0.0;  ///< after the pipeline's shortening and smoothing
   double median_time_s = 0.0;
 };
 
-Run run_one(const std::string& scenario_file, const std::string& planner, const Options& o) {
+Run run_one(const std::string& scenario_file, const std::string& experiment, const std::string& planner,
+            const std::string& variant, const Options& o, bool straight_line_finish = true) {
   Scenario s = load_scenario(scenario_file);
+  apply_variant(s.planner, variant);
+  if (!straight_line_finish) s.planner.descent.straight_line_finish = false;
   s.planner.name = planner;
   s.planner.budget.max_iterations = o.max_iterations;
   Run r;
   r.scenario = scenario_file;
+  r.experiment = experiment;
+  r.variant = variant;
   r.spec = s;
   r.problem = resolve_problem(s);
-  std::vector<double> times;
-  for (int k = 0; k < o.repeats; ++k) {
-    PlanResult res = plan(r.problem);
-    times.push_back(res.planning_time_s);
-    if (k == 0) r.result = std::move(res);
-  }
+  PipelineOptions po;
+  po.time = false;
+  const PipelineResult first = run_pipeline(r.problem, po);
+  r.result = first.planner;
+  r.final_path_length_m = first.metrics.path_length_m;
+  std::vector<double> times = {first.planner.planning_time_s};
+  for (int k = 1; k < o.repeats; ++k) times.push_back(plan(r.problem).planning_time_s);
   std::nth_element(times.begin(), times.begin() + static_cast<long>(times.size() / 2), times.end());
   r.median_time_s = times[times.size() / 2];
   r.metrics = measure_path(*r.problem.model, r.result.path, r.problem.goal_position_m);
@@ -106,16 +119,90 @@ std::string cell(const char* fmt, double v) {
   return b;
 }
 
-/// Trapped = stopped away from the target; a classical APF that only oscillates around the target
-/// within a few steps (its fixed step cannot settle) is not trapped.
+/// Stopped away from the target: a classical APF that only oscillates around the target within a
+/// few steps (its fixed step cannot settle) is not trapped.
+constexpr double kTrappedBeyond_m = 0.05;
+bool trapped(const Run& r) { return !r.result.success() && r.metrics.target_error_m > kTrappedBeyond_m; }
+bool escaped(const Run& r) { return r.result.success() && r.result.local_minima >= 1 && r.result.astar_escapes >= 1; }
+
 std::string outcome(const Run& r) {
-  constexpr double kTrappedBeyond_m = 0.05;
   if (r.result.success()) {
     return r.result.local_minima > 0 ? "escaped " + std::to_string(r.result.local_minima) + " local minima"
                                      : "not trapped";
   }
-  return (r.metrics.target_error_m > kTrappedBeyond_m ? "trapped, stopped " : "not trapped, settles ") +
-         cell("%.3g m", r.metrics.target_error_m) + " from the target";
+  return (trapped(r) ? "trapped, stopped " : "not trapped, settles ") + cell("%.3g m", r.metrics.target_error_m) +
+         " from the target";
+}
+
+/// The paper's printed claim for a row, and whether our run bears it out.
+struct Claim {
+  std::string text;
+  bool holds = false;
+  nlohmann::json printed;  ///< the paper's printed values (empty: none)
+};
+
+const double kPaperTable5[10] = {0.013, 0.012, 0.013, 0.011, 0.011, 0.012, 0.010, 0.012, 0.014, 0.013};
+
+Claim claim(const Run& r, int table5_scene) {
+  const bool hybrid = r.result.planner == "apf-astar";
+  Claim c;
+  if (r.experiment == "experiment-1") {
+    c = {"not trapped (Fig. 7)",
+         !trapped(r),
+         {{"path_length_m", 1.363}, {"planning_time_s", 1.563}, {"iterations", 356}, {"trapped", false}}};
+  } else if (r.experiment == "experiment-2" && !hybrid) {
+    c = {"trapped in a local minimum (Fig. 8)",
+         trapped(r) && r.result.status == PlanStatus::kLocalMinimum,
+         {{"iterations", 500}, {"trapped", true}}};
+  } else if (r.experiment == "experiment-2") {
+    c = {"jumps out of the local minimum (Fig. 9)",
+         escaped(r),
+         {{"path_length_m", 1.346}, {"planning_time_s", 0.895}, {"iterations", 323}, {"trapped", false}}};
+  } else if (r.experiment == "trap") {
+    c = hybrid ? Claim{"Fig. 9's intent: a local minimum, an A* escape, the target (constructed scene)", escaped(r), {}}
+               : Claim{"Fig. 8's intent: trapped in a local minimum (constructed scene)",
+                       trapped(r) && r.result.status == PlanStatus::kLocalMinimum,
+                       {}};
+  } else if (hybrid) {
+    const double printed = kPaperTable5[table5_scene - 1];
+    c = {"reaches the target within the paper's largest error, 0.014 m",
+         r.result.success() && r.metrics.target_error_m <= 0.014,
+         {{"target_error_m", printed}}};
+  } else {
+    c = {"does not reach the target (mean error 0.0247 m; the row is garbled in print)",
+         !r.result.success(),
+         {{"mean_target_error_m", 0.0247}}};
+  }
+  return c;
+}
+
+nlohmann::json row_json(const Run& r, const Claim& c) {
+  return {{"experiment", r.experiment},
+          {"planner", r.result.planner},
+          {"variant", r.variant},
+          {"scenario", r.scenario},
+          {"success", r.result.success()},
+          {"status", to_string(r.result.status)},
+          {"iterations", r.result.iterations},
+          {"local_minima", r.result.local_minima},
+          {"astar_escapes", r.result.astar_escapes},
+          {"path_length_m", r.metrics.path_length_m},
+          {"final_path_length_m", r.final_path_length_m},
+          {"planning_time_s", r.median_time_s},
+          {"target_error_m", r.metrics.target_error_m},
+          {"trapped", trapped(r)},
+          {"paper_claim", c.text},
+          {"paper_claim_holds", c.holds}};
+}
+
+std::string table5_name(int k) {
+  char name[64];
+  std::snprintf(name, sizeof name, "paper-table5-%02d", k);
+  return name;
+}
+
+std::string folder(const Run& r, const std::string& stem) {
+  return stem + "-" + r.result.planner + (r.variant == kVariantRobust ? "" : "-" + r.variant);
 }
 
 int run(const Options& o) {
@@ -128,12 +215,11 @@ int run(const Options& o) {
   }
   // Every output location is checked before the work (nothing written on bad input).
   check_output_folder(o.out);
-  std::vector<std::string> folders = {"experiment-1-apf", "experiment-2-apf", "experiment-2-apf-astar", "figures"};
-  for (int k = 1; k <= 10; ++k) {
-    char name[64];
-    std::snprintf(name, sizeof name, "paper-table5-%02d", k);
-    folders.push_back(std::string(name) + "-apf");
-    folders.push_back(std::string(name) + "-apf-astar");
+  std::vector<std::string> stems = {"experiment-1", "experiment-2", "paper-trap"};
+  for (int k = 1; k <= 10; ++k) stems.push_back(table5_name(k));
+  std::vector<std::string> folders = {"figures"};
+  for (const std::string& stem : stems) {
+    for (const char* p : {"-apf", "-apf-astar", "-apf-paper", "-apf-astar-paper"}) folders.push_back(stem + p);
   }
   for (const std::string& f : folders) check_output_folder(o.out + "/" + f);
   for (const char* f : {"paper.md", "paper.json", "experiment-2-view.html"}) check_output_file(o.out + "/" + f);
@@ -142,21 +228,49 @@ int run(const Options& o) {
   auto progress = [&](const std::string& what) {
     if (!o.quiet) std::fprintf(stderr, "paper: %s\n", what.c_str());
   };
-  progress("Experiment I, classical APF");
-  const Run e1 = run_one(dir + "paper-experiment-1.yaml", "apf", o);
-  progress("Experiment II, classical APF");
-  const Run e2a = run_one(dir + "paper-experiment-2.yaml", "apf", o);
-  progress("Experiment II, modified APF + A*");
-  const Run e2h = run_one(dir + "paper-experiment-2.yaml", "apf-astar", o);
-  write_run(e1, o.out + "/experiment-1-apf");
-  write_run(e2a, o.out + "/experiment-2-apf");
-  write_run(e2h, o.out + "/experiment-2-apf-astar");
+
+  // Every (experiment, planner, variant).
+  std::vector<Run> runs;
+  std::vector<int> scene_of;  // Table 5 scene number of each run (0: none)
+  auto add = [&](const std::string& file, const std::string& experiment, const std::string& stem, int scene) {
+    for (const char* variant : {kVariantRobust, kVariantPaper}) {
+      for (const char* planner : {"apf", "apf-astar"}) {
+        if (experiment == "experiment-1" && std::string(planner) == "apf-astar") continue;
+        progress(experiment + ", " + planner + ", " + variant);
+        runs.push_back(run_one(dir + file, experiment, planner, variant, o));
+        scene_of.push_back(scene);
+        write_run(runs.back(), o.out + "/" + folder(runs.back(), stem));
+      }
+    }
+  };
+  add("paper-experiment-1.yaml", "experiment-1", "experiment-1", 0);
+  add("paper-experiment-2.yaml", "experiment-2", "experiment-2", 0);
+  add("paper-trap.yaml", "trap", "paper-trap", 0);
+  for (int k = 1; k <= 10; ++k) add(table5_name(k) + ".yaml", "table5-" + table5_name(k).substr(13), table5_name(k), k);
+  auto find = [&](const std::string& experiment, const std::string& planner, const std::string& variant) -> const Run& {
+    for (const Run& r : runs) {
+      if (r.experiment == experiment && r.result.planner == planner && r.variant == variant) return r;
+    }
+    throw std::logic_error("paper: no run " + experiment + " " + planner + " " + variant);
+  };
+  const Run& e1 = find("experiment-1", "apf", kVariantRobust);
+  const Run& e2a = find("experiment-2", "apf", kVariantRobust);
+  const Run& e2h = find("experiment-2", "apf-astar", kVariantRobust);
   const std::vector<std::string> figures = write_figures(e1, e2a, e2h, o.out);
+  // Table 5 with the straight-line finish off: does the field, not the finish, decide it?
+  int solved_without_finish = 0;
+  for (int k = 1; k <= 10; ++k) {
+    progress(table5_name(k) + ", apf-astar, robust without the straight-line finish");
+    solved_without_finish +=
+        run_one(dir + table5_name(k) + ".yaml", "table5", "apf-astar", kVariantRobust, o, false).result.success();
+  }
 
   std::ostringstream md;
   md << "# The paper's experiments, reproduced by `apfstar paper`\n\n"
-     << "Each cell: paper | ours. Budget " << o.max_iterations << " iterations (the paper's); run "
-     << "time = median planning time of " << o.repeats << " runs (the paper: MATLAB on an i5-8250U).\n\n"
+     << "Each cell: paper | ours (variant robust). Budget " << o.max_iterations << " iterations (the paper's); run "
+     << "time = median planning time of " << o.repeats << " runs (the paper: MATLAB on an i5-8250U). The trap "
+     << "scene and the Table 5 scenes are constructed (the paper does not print them); \"All rows\" below gives "
+     << "both variants and says for each row whether the paper's claim holds.\n\n"
      << "## Table 4\n\n"
      << "| | Classical APF, Exp. I | Classical APF, Exp. II | Modified APF & A*, Exp. II |\n"
      << "| --- | --- | --- | --- |\n";
@@ -172,37 +286,61 @@ int run(const Options& o) {
   md << "| Target error | - \\| " << cell("%.3g m", e1.metrics.target_error_m) << " | - \\| "
      << cell("%.3g m", e2a.metrics.target_error_m) << " | - \\| " << cell("%.3g m", e2h.metrics.target_error_m)
      << " |\n";
+  md << "| Paper's claim holds | " << (claim(e1, 0).holds ? "yes" : "no") << " | "
+     << (claim(e2a, 0).holds ? "yes" : "no") << " | " << (claim(e2h, 0).holds ? "yes" : "no") << " |\n";
 
-  // Table 5: an obstacle close to the target, ten scenes.
-  const double paper_modified[10] = {0.013, 0.012, 0.013, 0.011, 0.011, 0.012, 0.010, 0.012, 0.014, 0.013};
-  md << "\n## Table 5: target error with an obstacle close to the target\n\n"
-     << "The paper's classical row is garbled in print (its mean is 0.0247 m per the text).\n\n"
+  // Table 5: an obstacle close to the target, ten constructed scenes.
+  md << "\n## Table 5: target error with an obstacle close to the target (constructed scenes)\n\n"
+     << "The paper prints no scenes for Table 5; ours are constructed (scenarios/paper-table5-*.yaml). Its "
+     << "classical row is garbled in print (its mean is 0.0247 m per the text).\n\n"
      << "| scene | classical APF: paper \\| ours (m) | modified APF & A*: paper \\| ours (m) | ours reached |\n"
      << "| --- | --- | --- | --- |\n";
   double sum_apf = 0, sum_hybrid = 0;
+  int solved_robust = 0, solved_paper = 0;
   nlohmann::json table5 = nlohmann::json::array();
   for (int k = 1; k <= 10; ++k) {
-    char name[64];
-    std::snprintf(name, sizeof name, "paper-table5-%02d", k);
-    progress(std::string("Table 5, ") + name);
-    const Run a = run_one(dir + name + ".yaml", "apf", o);
-    const Run h = run_one(dir + name + ".yaml", "apf-astar", o);
-    write_run(a, o.out + "/" + name + "-apf");
-    write_run(h, o.out + "/" + name + "-apf-astar");
+    const std::string experiment = "table5-" + table5_name(k).substr(13);
+    const Run& a = find(experiment, "apf", kVariantRobust);
+    const Run& h = find(experiment, "apf-astar", kVariantRobust);
+    solved_robust += h.result.success();
+    solved_paper += find(experiment, "apf-astar", kVariantPaper).result.success();
     sum_apf += a.metrics.target_error_m;
     sum_hybrid += h.metrics.target_error_m;
     md << "| " << k << " | ~0.02 \\| " << cell("%.4g", a.metrics.target_error_m) << " | "
-       << cell("%.3f", paper_modified[k - 1]) << " \\| " << cell("%.3g", h.metrics.target_error_m) << " | "
+       << cell("%.3f", kPaperTable5[k - 1]) << " \\| " << cell("%.3g", h.metrics.target_error_m) << " | "
        << (h.result.success() ? "yes" : "no") << " |\n";
-    table5.push_back({{"scene", name},
+    table5.push_back({{"scene", table5_name(k)},
                       {"apf_target_error_m", a.metrics.target_error_m},
                       {"apf_status", to_string(a.result.status)},
                       {"apf_astar_target_error_m", h.metrics.target_error_m},
                       {"apf_astar_success", h.result.success()},
-                      {"paper_modified_m", paper_modified[k - 1]}});
+                      {"paper_modified_m", kPaperTable5[k - 1]}});
   }
   md << "| mean (Eq. 25) | 0.0247 \\| " << cell("%.4g", sum_apf / 10) << " | 0.0121 \\| "
-     << cell("%.3g", sum_hybrid / 10) << " | |\n";
+     << cell("%.3g", sum_hybrid / 10) << " | |\n\n"
+     << "Modified APF & A* solves " << solved_robust << " of the 10 constructed scenes in variant robust, "
+     << solved_without_finish << " with the straight-line finish off (`straight_line_finish=0`), and " << solved_paper
+     << " in variant paper (which has no finish).\n";
+
+  // All rows: both variants, each with the paper's claim and whether it holds.
+  md << "\n## All rows\n\n"
+     << "| experiment | planner | variant | status | iterations | local minima | A* escapes | path (m) | final "
+        "path (m) | time (s) | target error (m) | trapped | paper's claim | holds |\n"
+     << "| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |\n";
+  nlohmann::json rows = nlohmann::json::array(), printed = nlohmann::json::array();
+  for (std::size_t i = 0; i < runs.size(); ++i) {
+    const Run& r = runs[i];
+    const Claim c = claim(r, scene_of[i]);
+    rows.push_back(row_json(r, c));
+    if (!c.printed.empty() && r.variant == kVariantRobust) {
+      printed.push_back({{"experiment", r.experiment}, {"planner", r.result.planner}, {"values", c.printed}});
+    }
+    md << "| " << r.experiment << " | " << r.result.planner << " | " << r.variant << " | " << to_string(r.result.status)
+       << " | " << r.result.iterations << " | " << r.result.local_minima << " | " << r.result.astar_escapes << " | "
+       << cell("%.3f", r.metrics.path_length_m) << " | " << cell("%.3f", r.final_path_length_m) << " | "
+       << cell("%.6f", r.median_time_s) << " | " << cell("%.3g", r.metrics.target_error_m) << " | "
+       << (trapped(r) ? "yes" : "no") << " | " << c.text << " | " << (c.holds ? "yes" : "**no**") << " |\n";
+  }
 
   nlohmann::json j;
   auto run_json = [](const Run& r, double paper_length, double paper_time, int paper_iterations) {
@@ -223,8 +361,12 @@ int run(const Options& o) {
   j["table5"] = table5;
   j["table5_mean_apf_m"] = sum_apf / 10;
   j["table5_mean_apf_astar_m"] = sum_hybrid / 10;
+  j["table5_solved"] = {
+      {"robust", solved_robust}, {"robust_without_finish", solved_without_finish}, {"paper", solved_paper}};
   j["repeats"] = o.repeats;
   j["max_iterations"] = o.max_iterations;
+  j["rows"] = rows;
+  j["paper"] = printed;
   write_file_atomically(o.out + "/paper.md", md.str());
   write_file_atomically(o.out + "/paper.json", j.dump(2) + "\n");
   std::cout << md.str() << "\nwrote " << o.out << "/paper.md, paper.json, one folder per run and " << figures.size()

@@ -58,11 +58,6 @@ const std::vector<SettingKey>& planner_setting_keys() {
     SettingKey name{"name", K::kText, 0, 0, "planner name"};
     name.text = APFSTAR_MEMBER(name);
     k.push_back(name);
-    SettingKey variant{"variant", K::kText, 0, 0,
-                       "robust (default) or paper: sets every departure switch to that variant's value "
-                       "(docs/planners.md, \"Variants\"); switches given after it override"};
-    variant.text = APFSTAR_MEMBER(variant);
-    k.push_back(variant);
     real("k_attractive", APFSTAR_MEMBER(field.k_attractive), 0, kBig, "k_a, attractive gain (Eqs. 7, 18)");
     real("k_joint", APFSTAR_MEMBER(field.k_joint), 0, kBig, "k_j, joint-space attractive gain (Eq. 18)");
     real("k_repulsive", APFSTAR_MEMBER(field.k_repulsive), 0, kBig, "k_r, repulsive gain (Eqs. 9, 20)");
@@ -80,6 +75,11 @@ const std::vector<SettingKey>& planner_setting_keys() {
     real("clearance_margin_m", APFSTAR_MEMBER(clearance_margin_m), 0, 1, "clearance every returned segment keeps (m)");
     real("goal_tolerance_m", APFSTAR_MEMBER(goal_tolerance_m), 1e-12, 1,
          "distance to the goal position that counts as reached (m)");
+    SettingKey variant{"variant", K::kText, 0, 0,
+                       "robust (default) or paper: sets every departure switch to that variant's value "
+                       "(docs/planners.md, \"Variants\"); switches given after it override"};
+    variant.text = APFSTAR_MEMBER(variant);
+    k.push_back(variant);
     boolean("repel_self", APFSTAR_MEMBER(field.repel_self),
             "1: the modified field also repels the robot's self-collision pairs; 0: obstacles only");
     boolean("surface_distances", APFSTAR_MEMBER(field.surface_distances),

@@ -457,6 +457,41 @@ TEST(CliPaper, ReproducesTablesFourAndFive) {
     EXPECT_LT(row["apf_astar_target_error_m"].get<double>(), 1e-6) << row["scene"];
   }
   EXPECT_LT(j["table5_mean_apf_astar_m"].get<double>(), 0.0121);
+  // One row per (experiment, planner, variant): Experiment I (apf), Experiment II, the trap and
+  // the ten Table 5 scenes (apf and apf-astar), each in both variants.
+  ASSERT_EQ(j["rows"].size(), 50u);
+  int trap_rows = 0;
+  for (const auto& row : j["rows"]) {
+    for (const char* key : {"experiment", "planner", "variant", "success", "status", "iterations", "local_minima",
+                            "astar_escapes", "path_length_m", "final_path_length_m", "planning_time_s",
+                            "target_error_m", "trapped", "paper_claim_holds"}) {
+      EXPECT_TRUE(row.contains(key)) << key;
+    }
+    if (row["experiment"] != "trap") continue;
+    ++trap_rows;
+    const std::string what = row["planner"].get<std::string>() + " " + row["variant"].get<std::string>();
+    if (row["planner"] == "apf") {  // classical APF trapped in a local minimum
+      EXPECT_TRUE(row["trapped"].get<bool>()) << what;
+      EXPECT_EQ(row["status"], "local_minimum") << what;
+      EXPECT_GE(row["local_minima"].get<int>(), 1) << what;
+    } else {  // the hybrid: a local minimum, an A* escape, the target
+      EXPECT_TRUE(row["success"].get<bool>()) << what;
+      EXPECT_GE(row["local_minima"].get<int>(), 1) << what;
+      EXPECT_GE(row["astar_escapes"].get<int>(), 1) << what;
+    }
+    EXPECT_TRUE(row["paper_claim_holds"].get<bool>()) << what;
+  }
+  EXPECT_EQ(trap_rows, 4);
+  // The paper's printed values: Experiment I's and II's three, and the twenty of Table 5.
+  EXPECT_EQ(j["paper"].size(), 23u);
+  for (const auto& printed : j["paper"]) {
+    if (printed["experiment"] == "experiment-2" && printed["planner"] == "apf-astar") {
+      EXPECT_EQ(printed["values"]["path_length_m"].get<double>(), 1.346);
+    }
+  }
+  for (const char* variant : {"robust", "robust_without_finish", "paper"}) {
+    EXPECT_LE(j["table5_solved"][variant].get<int>(), 10) << variant;
+  }
 }
 
 }  // namespace
