@@ -4,6 +4,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
+#include <limits>
 #include <memory>
 #include <nlohmann/json.hpp>
 #include <sstream>
@@ -43,6 +44,9 @@ struct Run {
   PathMetrics metrics;               ///< the planner's own path
   double final_path_length_m = 0.0;  ///< after the pipeline's shortening and smoothing
   double median_time_s = 0.0;
+  /// The flange's smallest surface distance to any obstacle along the planner's path: beyond d_o
+  /// (0.15 m) the classical field never felt an obstacle.
+  double flange_clearance_m = std::numeric_limits<double>::infinity();
 };
 
 Run run_one(const std::string& scenario_file, const std::string& experiment, const std::string& planner,
@@ -68,6 +72,13 @@ Run run_one(const std::string& scenario_file, const std::string& experiment, con
   std::nth_element(times.begin(), times.begin() + static_cast<long>(times.size() / 2), times.end());
   r.median_time_s = times[times.size() / 2];
   r.metrics = measure_path(*r.problem.model, r.result.path, r.problem.goal_position_m);
+  for (const Joints& q : r.result.path) {
+    const Vec3 x = r.problem.model->kinematics().flange_position(q);
+    for (const Obstacle& ob : r.problem.model->obstacles()) {
+      r.flange_clearance_m =
+          std::min(r.flange_clearance_m, capsule_obstacle_distance(Capsule{x, x, 0.0}, ob.shape).distance_m);
+    }
+  }
   return r;
 }
 
@@ -191,6 +202,7 @@ nlohmann::json row_json(const Run& r, const Claim& c) {
           {"planning_time_s", r.median_time_s},
           {"target_error_m", r.metrics.target_error_m},
           {"trapped", trapped(r)},
+          {"flange_clearance_m", r.flange_clearance_m},
           {"paper_claim", c.text},
           {"paper_claim_holds", c.holds}};
 }
@@ -325,8 +337,8 @@ int run(const Options& o) {
   // All rows: both variants, each with the paper's claim and whether it holds.
   md << "\n## All rows\n\n"
      << "| experiment | planner | variant | status | iterations | local minima | A* escapes | path (m) | final "
-        "path (m) | time (s) | target error (m) | trapped | paper's claim | holds |\n"
-     << "| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |\n";
+        "path (m) | time (s) | target error (m) | flange clearance (m) | trapped | paper's claim | holds |\n"
+     << "| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |\n";
   nlohmann::json rows = nlohmann::json::array(), printed = nlohmann::json::array();
   for (std::size_t i = 0; i < runs.size(); ++i) {
     const Run& r = runs[i];
@@ -339,7 +351,8 @@ int run(const Options& o) {
        << " | " << r.result.iterations << " | " << r.result.local_minima << " | " << r.result.astar_escapes << " | "
        << cell("%.3f", r.metrics.path_length_m) << " | " << cell("%.3f", r.final_path_length_m) << " | "
        << cell("%.6f", r.median_time_s) << " | " << cell("%.3g", r.metrics.target_error_m) << " | "
-       << (trapped(r) ? "yes" : "no") << " | " << c.text << " | " << (c.holds ? "yes" : "**no**") << " |\n";
+       << cell("%.3f", r.flange_clearance_m) << " | " << (trapped(r) ? "yes" : "no") << " | " << c.text << " | "
+       << (c.holds ? "yes" : "**no**") << " |\n";
   }
 
   nlohmann::json j;
