@@ -23,6 +23,7 @@ configs=(
   "astar_full_neighbourhood=1|apf-astar|astar_full_neighbourhood=1"
   "astar_weight=1|apf-astar|astar_weight=1"
   "straight_line_finish=0|apf-astar|straight_line_finish=0"
+  "fallback_after_failed_escapes=0|apf-astar|fallback_after_failed_escapes=0"
   "variant=paper|apf-astar|variant=paper"
   "robust|apf|"
   "surface_distances=0|apf|surface_distances=0"

@@ -7,6 +7,7 @@
 
 #include "apfstar/kinematics/workspace.hpp"
 #include "apfstar/planning/apf.hpp"
+#include "apfstar/planning/connect_search.hpp"
 #include "apfstar/planning/planner.hpp"
 #include "planner_common.hpp"
 
@@ -181,6 +182,8 @@ PlanResult plan_apf_astar(const Problem& problem) {
   int targets_tried = 0;
   bool last_resort_used = false;
   std::string last_failure = "no candidate left";  // how the last escape attempt ended
+  std::int64_t failed_escapes = 0;
+  const std::int64_t fallback_after = s.escape.fallback_after_failed_escapes;
 
   auto done = [&](PlanStatus status, std::string message) {
     r.status = status;
@@ -227,7 +230,23 @@ PlanResult plan_apf_astar(const Problem& problem) {
     }
     bool escaped = false;
     while (!escaped) {
-      const int c = next_virtual_target(problem, memory, m, &budget);
+      const int c = fallback_after > 0 && failed_escapes >= fallback_after
+                        ? -1
+                        : next_virtual_target(problem, memory, m, &budget);
+      if (c < 0 && fallback_after > 0) {
+        // The complete fallback, with all that is left (planning/connect_search.hpp).
+        ConnectSearchSettings cs;
+        cs.motion = motion_settings(s);
+        const std::string failed = std::to_string(failed_escapes) + " failed escape" + (failed_escapes == 1 ? "" : "s");
+        if (connect_search(*problem.model, stuck, problem.goal, cs, rng, budget, r.path)) {
+          return done(PlanStatus::kReached,
+                      "reached the goal configuration after " + std::to_string(budget.iterations()) +
+                          " iterations by the bidirectional fallback from a local minimum, after " + failed);
+        }
+        return done(detail::budget_status(budget), stuck_text + where() + "; " + escape_summary() + " and the " +
+                                                       "bidirectional fallback after " + failed + " ran out of " +
+                                                       (budget.time_spent() ? "time" : "iterations"));
+      }
       AStarSettings a = escape;
       Joints target;
       if (c >= 0) {
@@ -251,10 +270,12 @@ PlanResult plan_apf_astar(const Problem& problem) {
           return done(detail::budget_status(budget), stuck_text + where() + "; " + escape_summary() + " ran out of " +
                                                          (budget.time_spent() ? "time" : "iterations"));
         case AStarOutcome::Status::kExhausted:
+          ++failed_escapes;
           last_failure = "the last target was unreachable on the lattice";
           memory.failed_targets.push_back(target);
           break;
         case AStarOutcome::Status::kExpansionLimit:
+          ++failed_escapes;
           last_failure = "the last search ran out of expansions";
           memory.failed_targets.push_back(target);
           if (budget.exhausted()) {

@@ -21,14 +21,8 @@ bool apply_variant(PlannerSettings& s, const std::string& variant) {
   s.descent.straight_line_finish = robust;
   s.astar.full_neighbourhood = !robust;
   s.astar.weight = robust ? defaults.astar.weight : 1.0;
+  s.escape.fallback_after_failed_escapes = robust ? defaults.escape.fallback_after_failed_escapes : 0;
   return true;
-}
-
-const std::vector<std::string>& variant_departure_keys() {
-  static const std::vector<std::string> keys = {"surface_distances", "repel_links",         "repel_self",
-                                                "normalised_step",   "classical_jacobian",  "astar_full_neighbourhood",
-                                                "astar_weight",      "straight_line_finish"};
-  return keys;
 }
 
 const std::vector<SettingKey>& planner_setting_keys() {
@@ -114,6 +108,8 @@ const std::vector<SettingKey>& planner_setting_keys() {
             "virtual targets in seeded random joint directions, besides the fixed set (half at D/2, half at D)");
     real("tabu_radius_deg", APFSTAR_MEMBER(escape.tabu_radius_deg), 0, 360,
          "a local minimum within this joint distance (deg) of a known one is the same minimum");
+    integer("fallback_after_failed_escapes", APFSTAR_MEMBER(escape.fallback_after_failed_escapes), 0, 1e6,
+            "apf-astar: after this many failed A* escapes, a bidirectional search to the goal (0: never)");
     boolean("ompl_simplify", APFSTAR_MEMBER(ompl.simplify),
             "OMPL baselines: 1 simplifies the found path (OMPL's PathSimplifier), 0 keeps it as found");
     real("ompl_range_rad", APFSTAR_MEMBER(ompl.range_rad), 0, 100,

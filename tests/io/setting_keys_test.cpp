@@ -34,7 +34,7 @@ TEST(SettingKeys, EachKeyHasExactlyOneAccessorAndAUniqueName) {
                           (k.unsigned_integer != nullptr) + (k.boolean != nullptr);
     EXPECT_EQ(accessors, 1) << k.key;
   }
-  EXPECT_EQ(names.size(), 40u) << "the keys of docs/file-formats.md and docs/planners.md";
+  EXPECT_EQ(names.size(), 41u) << "the keys of docs/file-formats.md and docs/planners.md";
 }
 
 TEST(SettingKeys, EachKeyChangesItsOwnValueAndNoOther) {

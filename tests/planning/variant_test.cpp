@@ -47,6 +47,7 @@ TEST(Variant, PaperSetsEveryDepartureAndRobustRestoresTheDefaults) {
   EXPECT_FALSE(s.descent.straight_line_finish);
   EXPECT_TRUE(s.astar.full_neighbourhood);
   EXPECT_EQ(s.astar.weight, 1.0);
+  EXPECT_EQ(s.escape.fallback_after_failed_escapes, 0);
   EXPECT_EQ(s.descent.step_deg, 2.0) << "not a departure: the paper's lambda in both";
   apply_planner_setting(s, "variant", "robust", "--set variant");
   const PlannerSettings defaults;
@@ -59,6 +60,7 @@ TEST(Variant, PaperSetsEveryDepartureAndRobustRestoresTheDefaults) {
   EXPECT_EQ(s.descent.straight_line_finish, defaults.descent.straight_line_finish);
   EXPECT_EQ(s.astar.full_neighbourhood, defaults.astar.full_neighbourhood);
   EXPECT_EQ(s.astar.weight, defaults.astar.weight);
+  EXPECT_EQ(s.escape.fallback_after_failed_escapes, defaults.escape.fallback_after_failed_escapes);
   EXPECT_THROW(apply_planner_setting(s, "variant", "faithful", "--set variant"), InputError);
 }
 

@@ -82,6 +82,10 @@ struct EscapeSettings {
   std::int64_t virtual_target_random = 0;
   /// A stuck configuration within this joint distance (deg) of a known minimum is that minimum.
   double tabu_radius_deg = 15.0;
+  /// After this many failed A* escapes, the complete fallback: a bidirectional search from the
+  /// stuck configuration to the goal with the rest of the budget (planning/connect_search.hpp);
+  /// 0: never (the paper has none).
+  std::int64_t fallback_after_failed_escapes = 3;
 };
 
 /// OMPL's baselines (include/apfstar/baselines/ompl_planner.hpp).
@@ -161,12 +165,9 @@ struct SettingKey {
 /// Sets `variant` and every setting in which the robust method departs from the paper to that
 /// variant's value: surface_distances, repel_links, repel_self, normalised_step,
 /// classical_jacobian, straight_line_finish (robust 1, paper 0), astar_full_neighbourhood (robust 0,
-/// paper 1) and astar_weight (robust 10, paper 1). Returns false (nothing changed) for an unknown
-/// variant.
+/// paper 1), astar_weight (robust 10, paper 1) and fallback_after_failed_escapes (robust 3, paper 0). Returns false
+/// (nothing changed) for an unknown variant.
 bool apply_variant(PlannerSettings& settings, const std::string& variant);
-
-/// The keys that apply_variant sets, in the order of the ablation table (docs/planners.md).
-[[nodiscard]] const std::vector<std::string>& variant_departure_keys();
 
 /// Every key of the scenario's `planner` section.
 [[nodiscard]] const std::vector<SettingKey>& planner_setting_keys();
