@@ -1,6 +1,7 @@
-# Table 5 scene 2: an obstacle close to the target (its surface 0.07 m from the target point,
+# Table 5 scene 2, constructed (the paper prints no scenes for Table 5): an obstacle close to
+# the target (its surface 0.07 m from the target point,
 # inside the repulsion range d_o = 0.15 m), the start of the paper's Table 3.
-description: "Paper, Table 5 scene 2 (obstacle beside the target)"
+description: "Paper, Table 5 scene 2, constructed (obstacle beside the target)"
 robot: irb120
 start: {position: [0.0, 0.346, 0.46]}
 goal: {position: [0.35, 0.0, 0.25]}

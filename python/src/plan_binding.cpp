@@ -240,7 +240,7 @@ py::tuple result_state(const py::object& self) {
       py::cast(h.scenario), overrides, h.raw, joints_bytes({h.problem.start, h.problem.goal}),
       py::make_tuple(h.problem.goal_position_m.x(), h.problem.goal_position_m.y(), h.problem.goal_position_m.z()),
       py::make_tuple(static_cast<int>(p.status), p.planner, joints_bytes(p.path), p.iterations, p.local_minima,
-                     p.planning_time_s, p.message),
+                     p.planning_time_s, p.message, p.astar_escapes),
       metrics_tuple(r.raw), joints_bytes(r.path), metrics_tuple(r.metrics),
       py::make_tuple(s.applied, s.reason, s.shortcut_attempts, s.seed, s.smoothing_deviation_deg, s.random_shortcuts,
                      s.greedy_shortcuts, s.smoothed_corners, s.kept_corners, s.clearance_kept_m),
@@ -281,6 +281,7 @@ ResultPtr result_from_state(const py::tuple& st) {
   r.planner.local_minima = p[4].cast<int>();
   r.planner.planning_time_s = p[5].cast<double>();
   r.planner.message = p[6].cast<std::string>();
+  if (p.size() > 7) r.planner.astar_escapes = p[7].cast<int>();  // pickled before astar_escapes: 0
   r.raw = tuple_metrics(st[6].cast<py::tuple>());
   r.path = bytes_joints(st[7].cast<py::bytes>());
   r.metrics = tuple_metrics(st[8].cast<py::tuple>());

@@ -124,7 +124,7 @@ double JointPotential::evaluate(const Joints& q, Joints* gradient) const {
                : own + centre_offset_m(model_->obstacles()[static_cast<std::size_t>(pair.other)].shape);
   };
   model_->for_each_pair(g, limit, [&](const PairIndex& pair, double surface_d) {
-    if (surface_d > p.influence_m) return;
+    if (surface_d > p.influence_m || !(limit(pair) > 0.0)) return;
     const double d = surface_d + centre_offset(pair);
     if (d > p.influence_m) return;
     const Repulsion r = repulsion(d, p);

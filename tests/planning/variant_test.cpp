@@ -127,6 +127,55 @@ TEST(Variant, ThePaperFieldIsEqs18To21OnTheFlangeWithCentreDistances) {
   EXPECT_LT(near, 190) << "and outside it";
 }
 
+TEST(Variant, EveryCombinationOfDistanceAndRepelledBodiesHasTheGradientOfItsValue) {
+  // Central differences of value() against value_and_gradient(), for surface or centre distances
+  // on every link or on the flange only, at seeded free configurations near a sphere.
+  const ForwardKinematics fk(irb120());
+  for (const bool surface : {true, false}) {
+    for (const bool links : {true, false}) {
+      FieldSettings f;
+      f.surface_distances = surface;
+      f.repel_links = links;
+      std::mt19937_64 rng(surface * 2 + links);
+      int checked = 0, repelled = 0;
+      for (int trial = 0; trial < 400 && checked < 40; ++trial) {
+        Joints q, goal;
+        for (int j = 0; j < kDof; ++j) {
+          q[j] = test::uniform(rng, -1.5, 1.5);
+          goal[j] = test::uniform(rng, -1.5, 1.5);
+        }
+        FrameSet frames;
+        fk.frames(q, frames);
+        // Near a random frame origin from the elbow on (the forearm, wrist and flange).
+        const Vec3 at = frames[static_cast<int>(test::uniform(rng, 3, kDof + 0.999))].origin_m;
+        Vec3 dir(test::uniform(rng, -1, 1), test::uniform(rng, -1, 1), test::uniform(rng, -1, 1));
+        const Sphere s{at + test::uniform(rng, 0.08, 0.2) * dir.normalized(), 0.03};
+        const CollisionModel model(irb120(), {s});
+        if (!(model.clearance_m(q) > 0.01)) continue;
+        ++checked;
+        const JointPotential u(model, goal, fk.flange_position(goal), f);
+        Joints g;
+        const double value = u.value_and_gradient(q, g);
+        EXPECT_EQ(value, u.value(q));
+        const double attraction =
+            0.5 * f.k_attractive * (fk.flange_position(q) - fk.flange_position(goal)).squaredNorm() +
+            0.5 * f.k_joint * (q - goal).squaredNorm();
+        repelled += value > attraction * (1 + 1e-12);
+        for (int j = 0; j < kDof; ++j) {
+          const double h = 1e-6;
+          Joints a = q, b = q;
+          a[j] += h;
+          b[j] -= h;
+          const double fd = (u.value(a) - u.value(b)) / (2 * h);
+          EXPECT_NEAR(g[j], fd, 1e-5 * std::max(1.0, std::abs(fd))) << surface << links << " trial " << trial;
+        }
+      }
+      EXPECT_GE(checked, 30) << surface << links;
+      EXPECT_GE(repelled, 5) << surface << links << ": the draw must put spheres in range";
+    }
+  }
+}
+
 TEST(Variant, TheUnnormalisedStepIsLambdaTimesTheGradientAndReachesTheTolerance) {
   const Problem p =
       test::make_problem(deg(30, 10, 10, 0, 30, 0), deg(-10, 20, 0, 10, 40, 10), {}, paper_settings("apf-joint"));
