@@ -8,6 +8,23 @@ namespace {
 
 }  // namespace
 
+bool apply_variant(PlannerSettings& s, const std::string& variant) {
+  const bool robust = variant == kVariantRobust;
+  if (!robust && variant != kVariantPaper) return false;
+  const PlannerSettings defaults;  // the robust values are the defaults
+  s.variant = variant;
+  s.field.surface_distances = robust;
+  s.field.repel_links = robust;
+  s.field.repel_self = robust;
+  s.descent.normalised_step = robust;
+  s.descent.classical_jacobian = robust;
+  s.descent.straight_line_finish = robust;
+  s.astar.full_neighbourhood = !robust;
+  s.astar.weight = robust ? defaults.astar.weight : 1.0;
+  s.escape.fallback_after_failed_escapes = robust ? defaults.escape.fallback_after_failed_escapes : 0;
+  return true;
+}
+
 const std::vector<SettingKey>& planner_setting_keys() {
   using K = SettingKey::Kind;
   constexpr double kBig = 1e12;
@@ -52,8 +69,23 @@ const std::vector<SettingKey>& planner_setting_keys() {
     real("clearance_margin_m", APFSTAR_MEMBER(clearance_margin_m), 0, 1, "clearance every returned segment keeps (m)");
     real("goal_tolerance_m", APFSTAR_MEMBER(goal_tolerance_m), 1e-12, 1,
          "distance to the goal position that counts as reached (m)");
+    SettingKey variant{"variant", K::kText, 0, 0,
+                       "robust (default) or paper: sets every departure switch to that variant's value "
+                       "(docs/planners.md, \"Variants\"); switches given after it override"};
+    variant.text = APFSTAR_MEMBER(variant);
+    k.push_back(variant);
     boolean("repel_self", APFSTAR_MEMBER(field.repel_self),
             "1: the modified field also repels the robot's self-collision pairs; 0: obstacles only");
+    boolean("surface_distances", APFSTAR_MEMBER(field.surface_distances),
+            "1: repulsion distances from obstacle surfaces; 0: from obstacle centres (Eqs. 9, 21, the paper)");
+    boolean("repel_links", APFSTAR_MEMBER(field.repel_links),
+            "1: the modified repulsion acts on every link capsule; 0: on the flange only (Eq. 20, the paper)");
+    boolean("normalised_step", APFSTAR_MEMBER(descent.normalised_step),
+            "1: fixed step lambda grad U / |grad U|; 0: the paper's unnormalised step lambda grad U");
+    boolean("classical_jacobian", APFSTAR_MEMBER(descent.classical_jacobian),
+            "classical apf: 1 Jacobian-transpose joint step; 0 Cartesian step then inverse kinematics (the paper)");
+    boolean("straight_line_finish", APFSTAR_MEMBER(descent.straight_line_finish),
+            "1: try certified straight segments to the goal (and to A*'s target); 0: none (the paper)");
     integer("local_minimum_window", APFSTAR_MEMBER(descent.local_minimum_window), 2, 64,
             "W: APF steps over which the local-minimum rule judges progress");
     real("local_minimum_progress", APFSTAR_MEMBER(descent.local_minimum_progress), 0, 1,
@@ -76,6 +108,8 @@ const std::vector<SettingKey>& planner_setting_keys() {
             "virtual targets in seeded random joint directions, besides the fixed set (half at D/2, half at D)");
     real("tabu_radius_deg", APFSTAR_MEMBER(escape.tabu_radius_deg), 0, 360,
          "a local minimum within this joint distance (deg) of a known one is the same minimum");
+    integer("fallback_after_failed_escapes", APFSTAR_MEMBER(escape.fallback_after_failed_escapes), 0, 1e6,
+            "apf-astar: after this many failed A* escapes, a bidirectional search to the goal (0: never)");
     boolean("ompl_simplify", APFSTAR_MEMBER(ompl.simplify),
             "OMPL baselines: 1 simplifies the found path (OMPL's PathSimplifier), 0 keeps it as found");
     real("ompl_range_rad", APFSTAR_MEMBER(ompl.range_rad), 0, 100,
