@@ -11,6 +11,8 @@
 #include "apfstar/io/report_file.hpp"
 #include "apfstar/io/scenario_file.hpp"
 #include "apfstar/io/scenario_problem.hpp"
+#include "apfstar/io/scenario_task.hpp"
+#include "apfstar/io/task_report.hpp"
 #include "apfstar/pipeline/pipeline.hpp"
 #include "apfstar/registry/planners.hpp"
 #include "apfstar/viewer/view_page.hpp"
@@ -66,17 +68,36 @@ int run(const Options& o) {
     if (eq == std::string::npos || eq == 0) throw InputError("--set: expected KEY=VALUE, got '" + kv + "'");
     apply(kv.substr(0, eq), kv.substr(eq + 1), "--set " + kv.substr(0, eq));
   }
-  const Problem problem = resolve_problem(scenario);
-  // The trajectory's sample count is capped (docs/errors.md, E-LIM-13): refused before planning.
-  check_trajectory_size(problem);
   PipelineOptions options;
   options.shorten = !o.raw;
-  const PipelineResult result = run_pipeline(problem, options);
+  // A task (targets in sequence, or a TCP) plans leg by leg (pipeline/task.hpp), one move plans
+  // once; both give one problem and one pipeline result for the report, exports and view.
+  Problem problem;
+  PipelineResult result;
+  nlohmann::json report;
+  std::optional<TaskResult> task_result;
+  if (is_task(scenario)) {
+    const Task task = resolve_task(scenario);
+    // The trajectory's sample count is capped (docs/errors.md, E-LIM-13): refused before planning.
+    Joints from = task.start;
+    for (const TaskTarget& t : task.targets) {
+      check_trajectory_size(make_problem(task.model, from, t.candidates.front(), task.settings));
+      from = t.candidates.front();
+    }
+    task_result = run_task(task, options);
+    problem = task_result->problem;
+    result = task_result->whole;
+    report = task_report_json(task, *task_result, o.scenario);
+  } else {
+    problem = resolve_problem(scenario);
+    check_trajectory_size(problem);
+    result = run_pipeline(problem, options);
+    report = report_json(problem, result, o.scenario);
+  }
   const PathMetrics& metrics = result.metrics;
   const PathMetrics& raw_metrics = result.raw;
-  nlohmann::json report = report_json(problem, result, o.scenario);
   add_scenario_sources(report, scenario, overrides);
-  const bool success = result.success();
+  const bool success = result.success() && (!task_result || task_result->success);
   const std::optional<TimedPath>& timed = result.trajectory;
   const TimingSettings& timing = result.timing;
   // Exports beside the report (computed before anything is written: a failure writes nothing).
@@ -115,6 +136,14 @@ int run(const Options& o) {
     std::printf("%s on %s: %s\n", result.planner.planner.c_str(), o.scenario.c_str(),
                 success ? "reached the goal" : "no path to the goal");
     std::printf("  %s\n", result.planner.message.c_str());
+    if (task_result) {
+      for (const TaskLeg& leg : task_result->legs) {
+        std::printf("  leg to %s: %s, waypoints %d..%d, %.4f m (TCP), target error %.3g m", leg.label.c_str(),
+                    leg.status.c_str(), leg.start_index, leg.end_index, leg.path_length_m, leg.target_error_m);
+        if (leg.orientation_error_rad) std::printf(", %.3g rad", *leg.orientation_error_rad);
+        std::printf(", IK branch %d\n", leg.branch);
+      }
+    }
     const ShorteningOutcome& sh = result.shortening;
     const bool shortened = sh.applied;
     std::printf("  path length %.4f m (end effector), %.4f rad (joints), %d waypoints%s\n", metrics.path_length_m,

@@ -12,6 +12,7 @@
 #include "apfstar/io/robot_file.hpp"
 #include "apfstar/io/urdf_file.hpp"
 #include "apfstar/registry/planners.hpp"
+#include "scenario_targets.hpp"
 #include "yaml_fields.hpp"
 
 namespace apfstar {
@@ -194,8 +195,10 @@ Obstacle obstacle(const Field& f, const std::string& folder) {
   return o;
 }
 
-ToolCapsule tool(const Field& f) {
-  f.only_keys({"length", "radius", "offset"});
+/// The tool's collision capsule; none for a tool that gives only its `tcp`.
+std::optional<ToolCapsule> tool(const Field& f) {
+  f.only_keys({"length", "radius", "offset", "tcp"});
+  if (f.has("tcp") && !f.has("length") && !f.has("radius") && !f.has("offset")) return std::nullopt;
   ToolCapsule t;
   t.length_m = f["length"].positive_length_m();
   t.radius_m = f["radius"].positive_length_m();
@@ -336,7 +339,8 @@ std::string folder_of(const std::string& scenario) {
 
 Scenario parse_scenario(const std::string& text, const std::string& name, const std::vector<SourceFile>* embedded) {
   const Field root = io::parse_yaml_text(text, name);
-  root.only_keys({"robot", "start", "goal", "obstacles", "floor", "planner", "tool", "kind", "name", "description"});
+  root.only_keys(
+      {"robot", "start", "goal", "targets", "obstacles", "floor", "planner", "tool", "kind", "name", "description"});
   Scenario s;
   s.file = name;
   s.sources.push_back({name, text});
@@ -355,7 +359,11 @@ Scenario parse_scenario(const std::string& text, const std::string& name, const 
     s.robot = irb120();
   }
   s.start = config(root["start"]);
-  s.goal = config(root["goal"]);
+  if (root.has("targets")) {
+    io::read_targets(root, s);  // a task (scenario_targets.cpp)
+  } else {
+    s.goal = config(root["goal"]);
+  }
   if (root.has("obstacles")) {
     const Field obs = root["obstacles"];
     const std::size_t n = obs.node().IsNull() ? 0 : obs.size();
@@ -380,7 +388,10 @@ Scenario parse_scenario(const std::string& text, const std::string& name, const 
       s.obstacle_where.push_back(f.where());
     }
   }
-  if (root.has("tool")) s.tool = tool(root["tool"]);
+  if (root.has("tool")) {
+    s.tool = tool(root["tool"]);
+    if (root["tool"].has("tcp")) s.tcp = io::read_tcp(root["tool"]["tcp"]);
+  }
   if (root.has("planner")) planner(root["planner"], s.planner);
   if (root.has("kind")) s.kind = root["kind"].text();
   if (root.has("description")) s.description = root["description"].text();

@@ -23,6 +23,18 @@ struct ConfigSpec {
   std::string where;  ///< "FILE: goal (line 3)" for messages
 };
 
+/// One entry of a scenario's `targets:` (a task: the targets in sequence, docs/file-formats.md):
+/// joints, a position or a pose, of the tool centre point when the tool gives one (else the flange).
+struct TargetSpec {
+  ConfigSpec config;
+  std::string name;                ///< optional
+  std::optional<int> goal_branch;  ///< pins the IK branch (0..7, kinematics/ik_branch.hpp)
+  int index = 0;                   ///< its place in `targets`, from 0
+
+  /// "target 2 ('pick')" (or "target 2"), for messages and reports.
+  [[nodiscard]] std::string label() const;
+};
+
 /// One input file as it was read: its name as opened and its whole text.
 struct SourceFile {
   std::string file;
@@ -34,12 +46,16 @@ struct Scenario {
   std::string robot_name;
   Robot robot;
   ConfigSpec start;
-  ConfigSpec goal;
+  ConfigSpec goal;  ///< for a task, its last target (what a single-goal reader sees)
+  /// A task (`targets:` instead of `goal:`): the targets in order; empty for a single goal.
+  std::vector<TargetSpec> targets;
   /// In the file's order, then the floor when `floor` turns it on. The paper's boxes and point
   /// sets are already their bounding spheres (Eq. 3, Welzl).
   std::vector<Obstacle> obstacles;
   std::vector<std::string> obstacle_where;
   std::optional<ToolCapsule> tool;
+  /// The tool centre point in the flange frame (`tool.tcp`); targets and reports speak of it.
+  std::optional<Frame> tcp;
   PlannerSettings planner;
   std::string kind;  ///< optional free label (the scene generator writes its kind)
   std::string description;

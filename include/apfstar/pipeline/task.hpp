@@ -1,0 +1,83 @@
+// A task: targets in sequence, each leg planned by the pipeline (pipeline.hpp) from the previous
+// leg's end, one result for the whole (docs/tasks.md). No file formats: io/scenario_task.hpp
+// makes a Task of a scenario's `targets`.
+//
+//   run_task(task)
+//     1. choose: one IK solution per target (TaskTarget::candidates), all targets together, by
+//        the cost rule of choose_branches
+//     2. plan:   the next leg to its chosen solution with run_pipeline; when the leg fails, its
+//                solution is dropped and step 1 is redone from the leg's start (at most
+//                kMaxBranchAttempts solutions per leg), else the task stops there
+//     3. join:   the legs' paths into one, measured; the trajectory along the whole path
+#pragma once
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "apfstar/pipeline/pipeline.hpp"
+
+namespace apfstar {
+
+/// One target, resolved: its IK solutions within the limits and collision-free.
+struct TaskTarget {
+  std::string name;   ///< may be empty
+  std::string label;  ///< "target 2 ('pick')"
+  /// The configurations that meet the target, preferred first (a joints target has one).
+  std::vector<Joints> candidates;
+  /// The TCP pose the target asks for; its rotation counts only when has_orientation.
+  Frame tcp_target;
+  bool has_orientation = false;
+};
+
+struct Task {
+  std::shared_ptr<const CollisionModel> model;
+  Joints start = Joints::Zero();
+  std::vector<TaskTarget> targets;
+  Frame tcp;  ///< the TCP in the flange frame (identity: the flange)
+  PlannerSettings settings;
+};
+
+/// The most solutions a leg tries before the task stops there.
+inline constexpr int kMaxBranchAttempts = 3;
+/// The cost rule's penalty (rad) for a leg whose straight joint segment is not certified free.
+inline constexpr double kBlockedLegPenaltyRad = kPi;
+
+/// The branch choice from `from` for targets first.. (the candidate index of each, -1 for a
+/// target whose candidates are all excluded). The cost of a choice is the sum over its legs of
+/// |q_b - q_a| (Euclidean, rad) plus kBlockedLegPenaltyRad for each leg whose straight segment
+/// is not certified collision-free (check_segment with the settings' clearance margin); the
+/// cheapest is found exactly by dynamic programming over the targets (ties: the earlier
+/// candidate). `excluded[k]` lists the candidates of target first + k not to use.
+[[nodiscard]] std::vector<int> choose_branches(const Task& task, const Joints& from, std::size_t first,
+                                               const std::vector<std::vector<int>>& excluded);
+
+struct TaskLeg {
+  std::string name;
+  std::string label;
+  int start_index = 0;  ///< into TaskResult::whole.path
+  int end_index = 0;
+  double path_length_m = 0.0;  ///< of the TCP along the leg's final path
+  double planning_time_s = 0.0;
+  double target_error_m = 0.0;                  ///< |TCP at the leg's end - the target's position|
+  std::optional<double> orientation_error_rad;  ///< for targets with an orientation (poses, joints)
+  std::string status;                           ///< the leg's PlanStatus (to_string)
+  Joints goal = Joints::Zero();                 ///< the solution planned to
+  int branch = -1;                              ///< its IK branch (kinematics/ik_branch.hpp)
+  int attempts = 1;                             ///< solutions tried
+};
+
+struct TaskResult {
+  std::vector<TaskLeg> legs;  ///< the legs planned, the failed one last
+  /// The whole task as one problem (start, the last leg's goal) and one pipeline result: the
+  /// joined paths, measured; what the report, the exports and the viewer read.
+  Problem problem;
+  PipelineResult whole;
+  bool success = false;
+  std::string message;  ///< names the leg that failed
+};
+
+/// Plans the task (see the top of this file). Deterministic for a seed (a time budget aside).
+[[nodiscard]] TaskResult run_task(const Task& task, const PipelineOptions& options = {});
+
+}  // namespace apfstar

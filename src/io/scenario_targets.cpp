@@ -1,0 +1,98 @@
+#include "scenario_targets.hpp"
+
+#include <cmath>
+#include <sstream>
+
+#include "apfstar/kinematics/ik_branch.hpp"
+#include "apfstar/kinematics/tcp.hpp"
+
+namespace apfstar {
+
+std::string TargetSpec::label() const {
+  return "target " + std::to_string(index) + (name.empty() ? "" : " ('" + name + "')");
+}
+
+namespace io {
+namespace {
+
+constexpr std::size_t kMaxTargets = 1000;
+
+/// [w, x, y, z] of length 1 within 1e-6 (as every orientation of a scenario), normalised.
+Eigen::Quaterniond unit_orientation(const Field& o) {
+  const auto q = o.vector<4>();
+  if (q.norm() < 1e-9) o.fail("the quaternion [w, x, y, z] has zero length");
+  if (std::fabs(q.norm() - 1.0) > 1e-6) {
+    std::ostringstream m;
+    m.precision(9);
+    m << "the quaternion [w, x, y, z] has length " << q.norm() << ", not 1: give a unit quaternion (within 1e-6)";
+    o.fail(m.str());
+  }
+  return Eigen::Quaterniond(q[0], q[1], q[2], q[3]).normalized();
+}
+
+TargetSpec target(const Field& f, int index) {
+  f.require_map();
+  TargetSpec t;
+  t.index = index;
+  if (f.has("name")) t.name = f["name"].text();
+  // Every error inside a target names it by index and name.
+  const auto named = [&](const std::string& what) { f.fail(t.label() + ": " + what); };
+  try {
+    f.only_keys({"name", "joints", "joints_deg", "position", "orientation", "goal_branch"});
+  } catch (const InputError& e) {
+    throw InputError(std::string(e.what()) + " (" + t.label() + ")");
+  }
+  ConfigSpec& c = t.config;
+  c.where = f.where() + ": " + t.label();
+  const int given = int(f.has("joints")) + int(f.has("joints_deg")) + int(f.has("position"));
+  if (given != 1) named("give exactly one of 'joints' (radians), 'joints_deg' or 'position'");
+  if (f.has("orientation") && !f.has("position")) named("'orientation' goes with 'position' only");
+  try {
+    if (f.has("joints")) {
+      c.joints = f["joints"].vector<kDof>();
+    } else if (f.has("joints_deg")) {
+      c.joints = f["joints_deg"].vector<kDof>() * (kPi / 180.0);
+    } else {
+      c.kind = ConfigSpec::Kind::kPosition;
+      c.position_m = f["position"].point_m();
+      if (f.has("orientation")) c.orientation = unit_orientation(f["orientation"]);
+    }
+    if (f.has("goal_branch")) {
+      if (!f.has("position")) f["goal_branch"].fail("'goal_branch' goes with 'position' only (joints are one branch)");
+      t.goal_branch = f["goal_branch"].integer(0, kIkBranches - 1);
+    }
+  } catch (const InputError& e) {
+    throw InputError(std::string(e.what()) + " (" + t.label() + ")");
+  }
+  return t;
+}
+
+}  // namespace
+
+void read_targets(const Field& root, Scenario& s) {
+  const Field list = root["targets"];
+  if (root.has("goal")) list.fail("give either 'goal' (one move) or 'targets' (a task), not both");
+  if (!list.node().IsSequence()) list.fail("expected a list of targets");
+  const std::size_t n = list.size();
+  if (n == 0) list.fail("the list of targets is empty: give at least one target");
+  if (n > kMaxTargets) list.fail("more than " + std::to_string(kMaxTargets) + " targets");
+  for (std::size_t i = 0; i < n; ++i) s.targets.push_back(target(list.at(i), static_cast<int>(i)));
+  s.goal = s.targets.back().config;
+}
+
+Frame read_tcp(const Field& f) {
+  f.only_keys({"position", "orientation"});
+  Frame tcp;
+  if (f.has("position")) tcp.origin_m = f["position"].point_m();
+  if (f.has("orientation")) tcp.rotation = unit_orientation(f["orientation"]).toRotationMatrix();
+  if (tcp.origin_m.norm() > kMaxTcpOffsetM) {
+    std::ostringstream m;
+    m << "the tool centre point is " << tcp.origin_m.norm() << " m from the flange, more than the bound of "
+      << kMaxTcpOffsetM << " m (a tool the flange holds; metres, not millimetres?)";
+    f["position"].fail(m.str());
+  }
+  return tcp;
+}
+
+}  // namespace io
+}  // namespace apfstar
