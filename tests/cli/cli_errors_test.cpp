@@ -103,6 +103,8 @@ std::string csv_rows(std::size_t rows, const std::string& row) {
 }
 
 const std::string kPlan = "plan {d}/s.yaml --no-view --out {out}";
+/// The start of the task cases: home with the flange pointing down.
+const std::string kTaskStart = "start: {joints_deg: [0, 0, 0, 0, 90, 0]}\n";
 
 /// A report.json beside s.yaml with the given path and the trajectory keys export reads.
 std::string report_of(const std::string& path) {
@@ -404,6 +406,77 @@ std::vector<Case> cases() {
        2,
        {"s.yaml: goal \\(line 2\\): the goal configuration is in collision: links '[a-z_]+' and '[a-z_]+'", "'base'"}},
       // ---- command line
+      // Tasks (docs/errors.md, "Tasks").
+      {"E-TSK-01",
+       {{"s.yaml", text(kTaskStart + "targets: []\n")}},
+       kPlan,
+       2,
+       {"s.yaml: targets \\(line 2\\): the list of targets is empty: give at least one target"}},
+      {"E-TSK-02",
+       {{"s.yaml", text(kTaskStart + kGoal + "targets:\n  - {joints_deg: [0, 0, 0, 0, 0, 0]}\n")}},
+       kPlan,
+       2,
+       {"s.yaml: targets \\(line 4\\): give either 'goal' \\(one move\\) or 'targets' \\(a task\\), not both"}},
+      {"E-TSK-03",
+       {{"s.yaml", text(kTaskStart + "targets:\n  - {name: a, joints_deg: [10, 0, 0, 0, 0, 0]}\n"
+                                     "  - {name: far, position: [2, 0, 0.5]}\n")}},
+       kPlan,
+       2,
+       {"s.yaml: targets\\[1\\] \\(line 4\\): target 1 \\('far'\\): position \\(2.000, 0.000, 0.500\\) is [0-9.]+ m "
+        "from the shoulder, beyond the arm's reach of [0-9.]+ m"}},
+      {"E-TSK-04",
+       {{"s.yaml", text(kTaskStart + "targets:\n  - {name: a, joints_deg: [10, 0, 0, 0, 0, 0]}\n"
+                                     "  - {name: tilt, position: [0.3, 0, 0.2], orientation: [1, 0, 0, 0]}\n")}},
+       kPlan,
+       2,
+       {"s.yaml: targets\\[1\\] \\(line 4\\): target 1 \\('tilt'\\): the orientation cannot be reached at position "
+        "\\(0.300, 0.000, 0.200\\): .*; the nearest orientation reachable there is [0-9.]+ deg away"}},
+      {"E-TSK-05",
+       {{"s.yaml",
+         text(kTaskStart + "targets:\n  - {name: q, position: [0.3, 0, 0.4], orientation: [1, 0, 0.1, 0]}\n")}},
+       kPlan,
+       2,
+       {"s.yaml: targets\\[0\\].orientation \\(line 3\\): the quaternion \\[w, x, y, z\\] has length 1.00498756, not "
+        "1: give a unit quaternion \\(within 1e-6\\) \\(target 0 \\('q'\\)\\)"}},
+      {"E-TSK-06",
+       {{"s.yaml", text(kTaskStart + "tool: {tcp: {position: [0, 0, 2]}}\ntargets:\n  - {position: [0.3, 0, 0.4]}\n")}},
+       kPlan,
+       2,
+       {"s.yaml: tool.tcp.position \\(line 2\\): the tool centre point is 2 m from the flange, more than the bound "
+        "of 0.5 m"}},
+      {"E-TSK-07",
+       {{"s.yaml", text(kTaskStart + "obstacles:\n  - {center: [0.35, 0.15, 0.35], radius: 0.05}\ntargets:\n"
+                                     "  - {name: in, position: [0.35, 0.15, 0.35]}\n")}},
+       kPlan,
+       2,
+       {"s.yaml: targets\\[0\\] \\(line 5\\): target 0 \\('in'\\): the configuration is in collision: link '[a-z_]+' "
+        "and obstacle [0-9]+ overlap by [0-9.]+ m \\(and in every other IK solution, [0-9]+ more\\)"}},
+      {"E-TSK-08",
+       {{"s.yaml",
+         text(kTaskStart + "targets:\n  - {name: pin, position: [0.35, 0.15, 0.35], orientation: [0, 1, 0, 0], "
+                           "goal_branch: 5}\n")}},
+       kPlan,
+       2,
+       {"s.yaml: targets\\[0\\] \\(line 3\\): target 0 \\('pin'\\): no IK solution on goal_branch 5 \\(the branches "
+        "that reach it: 0\\)"}},
+      {"E-TSK-09",
+       {{"s.yaml", text(kTaskStart + "targets:\n  - {name: lim, joints_deg: [170, 0, 0, 0, 0, 0]}\n")}},
+       kPlan,
+       2,
+       {"s.yaml: targets\\[0\\] \\(line 3\\): target 0 \\('lim'\\): joint 1 = 170 deg is outside its limits "
+        "\\[-165, 165\\] deg"}},
+      {"E-TSK-10",
+       {{"s.yaml", text(kTaskStart + "targets:\n  - {name: x, position: [0.3, 0, 0.4], speed: 3}\n")}},
+       kPlan,
+       2,
+       {"s.yaml: targets\\[0\\].speed \\(line 3\\): unknown key 'speed' \\(allowed: name, joints, .*\\) \\(target 0 "
+        "\\('x'\\)\\)"}},
+      {"E-TSK-11",
+       {{"s.yaml", text(kTaskStart + "targets:\n  - {name: x, joints_deg: [0, 0, 0, 0, 0, 0], goal_branch: 1}\n")}},
+       kPlan,
+       2,
+       {"s.yaml: targets\\[0\\].goal_branch \\(line 3\\): 'goal_branch' goes with 'position' only \\(joints are one "
+        "branch\\) \\(target 0 \\('x'\\)\\)"}},
       {"E-CLI-01", {}, "plann {d}/s.yaml", 2, {"^apfstar: error: unknown command 'plann' \\(commands: fk, ik,"}},
       {"E-CLI-02",
        {{"s.yaml", text(kOk)}},
