@@ -58,6 +58,9 @@ std::vector<double> parse_numbers(const std::string& text, std::size_t expected,
 Joints parse_joints_deg(const std::string& text, const std::string& option);
 /// "X,Y,Z" in metres.
 Vec3 parse_vec3(const std::string& text, const std::string& option);
+/// --tcp X,Y,Z or X,Y,Z,W,QX,QY,QZ: the tool centre point in the flange frame (kinematics/tcp.hpp),
+/// at most kMaxTcpOffsetM from the flange, its quaternion of length 1 within 1e-6.
+Frame parse_tcp(const std::string& text, const std::string& option);
 /// Raises InputError when a joint is outside the robot's limits, naming joint and limits.
 void require_within_limits(const Robot& robot, const Joints& q, const std::string& where);
 

@@ -8,6 +8,7 @@
 #include "apfstar/core/error.hpp"
 #include "apfstar/io/robot_file.hpp"
 #include "apfstar/kinematics/inverse.hpp"
+#include "apfstar/kinematics/tcp.hpp"
 #include "cli.hpp"
 #include "json_out.hpp"
 
@@ -19,12 +20,13 @@ void add_ik(CLI::App& app, Action& action) {
     std::string position;
     std::string reference_deg = "0,0,0,0,0,0";
     std::string quaternion;
+    std::string tcp;
     bool json = false;
   };
   auto o = std::make_shared<Options>();
   CLI::App* sub =
       app.add_subcommand("ik", "Inverse kinematics: every solution within the limits, the preferred one first");
-  sub->add_option("--position", o->position, "Flange position X,Y,Z in metres")->required();
+  sub->add_option("--position", o->position, "Flange (or with --tcp the TCP) position X,Y,Z in metres")->required();
   sub->add_option("--quaternion", o->quaternion,
                   "Flange orientation W,X,Y,Z (optional; without it the reference's orientation "
                   "is kept where reachable, see docs/paper-notes.md)");
@@ -34,6 +36,9 @@ void add_ik(CLI::App& app, Action& action) {
   sub->add_option("--robot", o->robot, "Built-in robot name or robot file (YAML, or URDF: *.urdf)")
       ->capture_default_str()
       ->check(path_given());
+  sub->add_option("--tcp", o->tcp,
+                  "Tool centre point X,Y,Z (or X,Y,Z,W,QX,QY,QZ) in the flange frame: --position and --quaternion "
+                  "are then the TCP's");
   sub->add_flag("--json", o->json, "Print JSON: solutions (6-vectors in radians, preferred first)");
   sub->callback([o, &action] {
     action = [o] {
@@ -41,6 +46,7 @@ void add_ik(CLI::App& app, Action& action) {
       const Vec3 p = parse_vec3(o->position, "--position");
       const Joints ref = parse_joints_deg(o->reference_deg, "--reference-deg");
       require_within_limits(robot, ref, "--reference-deg");
+      const Frame tcp = o->tcp.empty() ? Frame{} : parse_tcp(o->tcp, "--tcp");
       std::vector<Joints> sols;
       if (!o->quaternion.empty()) {
         const std::vector<double> v = parse_numbers(o->quaternion, 4, "--quaternion");
@@ -57,10 +63,11 @@ void add_ik(CLI::App& app, Action& action) {
         Frame pose;
         pose.rotation = quat.toRotationMatrix();
         pose.origin_m = p;
-        sols = solve_pose(robot, pose, ref);
-        if (sols.empty()) throw InputError("--quaternion: " + describe_unreachable_pose(robot, pose, ref));
+        const Frame flange = flange_pose_for_tcp(pose, tcp);
+        sols = solve_pose(robot, flange, ref);
+        if (sols.empty()) throw InputError("--quaternion: " + describe_unreachable_pose(robot, flange, ref));
       } else {
-        sols = solve_position(robot, p, ref);
+        sols = solve_tcp_position(robot, tcp, p, ref);
       }
       if (sols.empty()) {
         throw InputError("--position: " + describe_unreachable(robot, p));

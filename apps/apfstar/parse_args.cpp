@@ -1,5 +1,6 @@
 #include <unistd.h>
 
+#include <algorithm>
 #include <charconv>
 #include <climits>
 #include <cmath>
@@ -13,6 +14,7 @@
 #include <vector>
 
 #include "apfstar/core/error.hpp"
+#include "apfstar/kinematics/tcp.hpp"
 #include "cli.hpp"
 
 namespace apfstar::cli {
@@ -128,6 +130,30 @@ int run_guarded(const std::function<int()>& body) {
     std::cerr << "apfstar: error: internal error: an unknown exception\n";
     return kExitInternal;
   }
+}
+
+Frame parse_tcp(const std::string& text, const std::string& option) {
+  const std::size_t commas = static_cast<std::size_t>(std::count(text.begin(), text.end(), ','));
+  const std::vector<double> v = parse_numbers(text, commas >= 4 ? 7 : 3, option);
+  Frame tcp;
+  tcp.origin_m = Vec3(v[0], v[1], v[2]);
+  if (!(tcp.origin_m.norm() <= kMaxTcpOffsetM)) {
+    std::ostringstream m;
+    m << option << ": the tool centre point is " << tcp.origin_m.norm() << " m from the flange, more than the bound of "
+      << kMaxTcpOffsetM << " m";
+    throw InputError(m.str());
+  }
+  if (v.size() == 7) {
+    const Eigen::Quaterniond q(v[3], v[4], v[5], v[6]);
+    if (std::fabs(q.norm() - 1.0) > 1e-6) {
+      std::ostringstream m;
+      m.precision(9);
+      m << option << ": the quaternion has length " << q.norm() << ", not 1: give a unit quaternion (within 1e-6)";
+      throw InputError(m.str());
+    }
+    tcp.rotation = q.normalized().toRotationMatrix();
+  }
+  return tcp;
 }
 
 std::vector<double> parse_numbers(const std::string& text, std::size_t expected, const std::string& option) {

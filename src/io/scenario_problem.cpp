@@ -4,6 +4,7 @@
 
 #include "apfstar/core/error.hpp"
 #include "apfstar/kinematics/inverse.hpp"
+#include "apfstar/kinematics/tcp.hpp"
 
 namespace apfstar {
 namespace {
@@ -26,9 +27,24 @@ std::string collision_text(const CollisionModel& model, const ClosestPair& p) {
                                                : " touch (clearance " + fmt(p.distance_m) + " m)");
 }
 
-/// Candidates for a spec, preferred first.
-std::vector<Joints> candidates(const Robot& robot, const ConfigSpec& spec, const Joints& reference) {
+/// Candidates for a spec (of the TCP, when the tool gives one), preferred first.
+std::vector<Joints> candidates(const Robot& robot, const ConfigSpec& spec, const Joints& reference,
+                               const std::optional<Frame>& tcp) {
   if (spec.kind == ConfigSpec::Kind::kJoints) return {spec.joints};
+  if (tcp && spec.orientation) {
+    const Frame target{spec.orientation->toRotationMatrix(), spec.position_m};
+    std::vector<Joints> sols = solve_tcp_pose(robot, *tcp, target, reference);
+    if (sols.empty()) {
+      throw InputError(spec.where + ": " +
+                       describe_unreachable_pose(robot, flange_pose_for_tcp(target, *tcp), reference));
+    }
+    return sols;
+  }
+  if (tcp) {
+    std::vector<Joints> sols = solve_tcp_position(robot, *tcp, spec.position_m, reference);
+    if (sols.empty()) throw InputError(spec.where + ": " + describe_unreachable(robot, spec.position_m));
+    return sols;
+  }
   if (spec.orientation) {
     Frame pose;
     pose.rotation = spec.orientation->toRotationMatrix();
@@ -43,9 +59,10 @@ std::vector<Joints> candidates(const Robot& robot, const ConfigSpec& spec, const
   return sols;
 }
 
-Joints pick(const CollisionModel& model, const ConfigSpec& spec, const Joints& reference, const char* what) {
+Joints pick(const CollisionModel& model, const ConfigSpec& spec, const Joints& reference, const char* what,
+            const std::optional<Frame>& tcp) {
   const Robot& robot = model.robot();
-  const std::vector<Joints> sols = candidates(robot, spec, reference);
+  const std::vector<Joints> sols = candidates(robot, spec, reference, tcp);
   for (const Joints& q : sols) {
     if (robot.within_limits(q, 1e-12) && model.clearance_m(q) > 0.0) return q;
   }
@@ -68,10 +85,10 @@ Problem resolve_problem(const Scenario& scenario) {
   // that could reach it, through the column's space or elsewhere, is a collision there.
   Problem p;
   p.settings = scenario.planner;
-  p.start = pick(*model, scenario.start, Joints::Zero(), "start");
-  p.goal = pick(*model, scenario.goal, p.start, "goal");
+  p.start = pick(*model, scenario.start, Joints::Zero(), "start", scenario.tcp);
+  p.goal = pick(*model, scenario.goal, p.start, "goal", scenario.tcp);
   p.goal_position_m = model->kinematics().flange_position(p.goal);
-  if (scenario.goal.kind == ConfigSpec::Kind::kPosition) {
+  if (scenario.goal.kind == ConfigSpec::Kind::kPosition && !scenario.tcp) {
     // IK is exact to ~1e-12 m; keep the user's number as the target of Eq. (24).
     p.goal_position_m = scenario.goal.position_m;
   }

@@ -477,6 +477,11 @@ std::vector<Case> cases() {
        2,
        {"s.yaml: targets\\[0\\].goal_branch \\(line 3\\): 'goal_branch' goes with 'position' only \\(joints are one "
         "branch\\) \\(target 0 \\('x'\\)\\)"}},
+      {"E-TSK-12",
+       {},
+       "fk --joints-deg 0,0,0,0,0,0 --tcp 0,0,0.7",
+       2,
+       {"^apfstar: error: --tcp: the tool centre point is 0.7 m from the flange, more than the bound of 0.5 m"}},
       {"E-CLI-01", {}, "plann {d}/s.yaml", 2, {"^apfstar: error: unknown command 'plann' \\(commands: fk, ik,"}},
       {"E-CLI-02",
        {{"s.yaml", text(kOk)}},

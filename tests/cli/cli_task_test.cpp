@@ -4,7 +4,9 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <fstream>
 #include <nlohmann/json.hpp>
+#include <sstream>
 
 #include "apfstar/io/export.hpp"
 #include "apfstar/io/scenario_file.hpp"
@@ -97,6 +99,79 @@ TEST(CliTask, AFailedLegStopsTheTaskWithExitOneKeepingTheLegsReached) {
   for (int k = 0; k < 3; ++k) EXPECT_EQ(report["legs"][k]["status"], "reached");
   EXPECT_NE(report["legs"][3]["status"], "reached");
   EXPECT_NE(report["message"].get<std::string>().find("'above place'"), std::string::npos);
+  std::filesystem::remove_all(dir);
+}
+
+/// fk --tcp and ik --tcp speak of the TCP: ik's every solution puts the TCP where fk said it was,
+/// by the FK written here.
+TEST(CliTask, FkAndIkSpeakOfTheTcp) {
+  const Robot robot = irb120();
+  Frame tcp;
+  tcp.origin_m = Vec3(0.01, -0.02, 0.12);
+  tcp.rotation = Eigen::AngleAxisd(0.3, Vec3(1, 1, 0).normalized()).toRotationMatrix();
+  const Eigen::Quaterniond tq(tcp.rotation);
+  std::ostringstream tcp_arg;
+  tcp_arg.precision(17);
+  tcp_arg << "0.01,-0.02,0.12," << tq.w() << "," << tq.x() << "," << tq.y() << "," << tq.z();
+  const auto fk = run_apfstar("fk --joints-deg 10,20,30,40,50,60 --json --tcp " + tcp_arg.str());
+  ASSERT_EQ(fk.status, 0) << fk.err;
+  const auto f = nlohmann::json::parse(fk.out);
+  const Joints q = Joints(10, 20, 30, 40, 50, 60) * (kPi / 180.0);
+  const Eigen::Isometry3d want = dh_tcp(robot, q, tcp);
+  Vec3 p;
+  for (int i = 0; i < 3; ++i) p[i] = f["tcp_position"][static_cast<std::size_t>(i)].get<double>();
+  EXPECT_LT((p - want.translation()).norm(), 1e-9);
+  const auto& w = f["tcp_quaternion_wxyz"];
+  const Eigen::Quaterniond got(w[0].get<double>(), w[1].get<double>(), w[2].get<double>(), w[3].get<double>());
+  EXPECT_LT(Eigen::AngleAxisd(Mat3(got.toRotationMatrix().transpose() * want.linear())).angle(), 1e-9);
+  std::ostringstream ik_args;
+  ik_args.precision(17);
+  ik_args << "ik --json --tcp " << tcp_arg.str() << " --position " << p.x() << "," << p.y() << "," << p.z()
+          << " --quaternion " << got.w() << "," << got.x() << "," << got.y() << "," << got.z();
+  const auto ik = run_apfstar(ik_args.str());
+  ASSERT_EQ(ik.status, 0) << ik.err;
+  const auto sols = nlohmann::json::parse(ik.out)["solutions"];
+  ASSERT_FALSE(sols.empty());
+  for (const auto& s : sols) {
+    const Eigen::Isometry3d at = dh_tcp(robot, joints_of(s), tcp);
+    EXPECT_LT((at.translation() - want.translation()).norm(), 1e-9);
+    EXPECT_LT(Eigen::AngleAxisd(Mat3(at.linear().transpose() * want.linear())).angle(), 1e-9);
+  }
+  // A position alone: the TCP reaches it.
+  std::ostringstream pos_args;
+  pos_args.precision(17);
+  pos_args << "ik --json --tcp 0,0,0.1 --position 0.35,0.1,0.3";
+  const auto ikp = run_apfstar(pos_args.str());
+  ASSERT_EQ(ikp.status, 0) << ikp.err;
+  Frame down;
+  down.origin_m = Vec3(0, 0, 0.1);
+  for (const auto& s : nlohmann::json::parse(ikp.out)["solutions"]) {
+    EXPECT_LT((dh_tcp(robot, joints_of(s), down).translation() - Vec3(0.35, 0.1, 0.3)).norm(), 1e-9);
+  }
+}
+
+/// A single `goal` with a TCP is a task of one target: its TCP is placed, and check agrees.
+TEST(CliTask, ASingleGoalWithATcpPlacesTheTcp) {
+  const std::string dir = test::temp_dir("task_single_goal_tcp");
+  const std::string scenario = dir + "/s.yaml";
+  {
+    std::ofstream f(scenario);
+    f << "start: {joints_deg: [0, 0, 0, 0, 90, 0]}\n"
+         "tool: {length: 0.08, radius: 0.015, offset: 0.02, tcp: {position: [0, 0, 0.1]}}\n"
+         "goal: {position: [0.3, 0.2, 0.3], orientation: [0, 1, 0, 0]}\n";
+  }
+  const auto r = run_apfstar("plan " + scenario + " --no-view --export rapid --out " + dir + "/out");
+  ASSERT_EQ(r.status, 0) << r.out << r.err;
+  const auto report = nlohmann::json::parse(test::slurp(dir + "/out/report.json"));
+  ASSERT_EQ(report["legs"].size(), 1u);
+  Frame tcp;
+  tcp.origin_m = Vec3(0, 0, 0.1);
+  const Eigen::Isometry3d at = dh_tcp(irb120(), joints_of(report["path"].back()), tcp);
+  EXPECT_LT((at.translation() - Vec3(0.3, 0.2, 0.3)).norm(), 1e-6);
+  EXPECT_LT((at.linear().col(2) - Vec3(0, 0, -1)).norm(), 1e-6) << "the tool points down";
+  // The report's goal is reached in the scenario's own terms (export and view judge it so).
+  const auto ex = run_apfstar("export " + dir + "/out/report.json --format rapid --out " + dir + "/again.mod");
+  EXPECT_EQ(ex.status, 0) << ex.out << ex.err;
   std::filesystem::remove_all(dir);
 }
 
