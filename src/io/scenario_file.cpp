@@ -340,7 +340,7 @@ std::string folder_of(const std::string& scenario) {
 Scenario parse_scenario(const std::string& text, const std::string& name, const std::vector<SourceFile>* embedded) {
   const Field root = io::parse_yaml_text(text, name);
   root.only_keys(
-      {"robot", "start", "goal", "targets", "obstacles", "floor", "planner", "tool", "kind", "name", "description"});
+      {"robot", "start", "goal", "obstacles", "floor", "planner", "tool", "kind", "name", "description", "targets"});
   Scenario s;
   s.file = name;
   s.sources.push_back({name, text});
