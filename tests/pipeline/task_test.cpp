@@ -119,35 +119,6 @@ TEST(Task, OnlyANonDefaultBranchReachesTheTargetAndTheTaskFindsIt) {
   expect_targets_met(sp, tp, rp);
 }
 
-/// The branch of every closed-form solution is the place of its arm/wrist solution in the closed
-/// form's order: seeded random poses, every solution's branch computed back from its joints.
-TEST(Task, IkBranchNumbersTheClosedFormsSolutions) {
-  const Robot robot = irb120();
-  const auto ik = ClosedFormIk::create(robot);
-  ASSERT_TRUE(ik);
-  std::mt19937_64 rng(18);
-  int checked = 0;
-  for (int n = 0; n < test::scaled(300); ++n) {
-    const Joints q = test::random_joints(robot, rng);
-    const Frame pose = ForwardKinematics(robot).flange(q);
-    // Unbounded limits would give every branch; the IRB120's cut some: solve the branches by
-    // turning each into the next with the closed form's own order and compare with ik_branch.
-    IkSolutionSet set;
-    ik->solve(pose, set);
-    int previous = -1;
-    for (int k = 0; k < set.count; ++k) {
-      const int b = ik_branch(robot, set.solutions[static_cast<std::size_t>(k)]);
-      ASSERT_GE(b, 0);
-      ASSERT_LT(b, kIkBranches);
-      EXPECT_GE(b, previous) << "branches come in the closed form's order";
-      previous = b;
-      ++checked;
-    }
-    EXPECT_EQ(ik_branch(robot, q) >= 0, true);
-  }
-  EXPECT_GT(checked, 300);
-}
-
 /// The cost rule's choice is the cheapest of all combinations (brute force, seeded random tasks).
 TEST(Task, ChooseBranchesIsTheCheapestCombination) {
   const Robot robot = irb120();

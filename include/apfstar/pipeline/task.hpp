@@ -1,6 +1,6 @@
 // A task: targets in sequence, each leg planned by the pipeline (pipeline.hpp) from the previous
-// leg's end, one result for the whole (docs/tasks.md). No file formats: io/scenario_task.hpp
-// makes a Task of a scenario's `targets`.
+// leg's end, one result for the whole (docs/file-formats.md, "Targets: a task"). No file
+// formats: io/scenario_task.hpp makes a Task of a scenario's `targets`.
 //
 //   run_task(task)
 //     1. choose: one IK solution per target (TaskTarget::candidates), all targets together, by
