@@ -361,6 +361,8 @@ Scenario parse_scenario(const std::string& text, const std::string& name, const 
   s.start = config(root["start"]);
   if (root.has("targets")) {
     io::read_targets(root, s);  // a task (scenario_targets.cpp)
+  } else if (root.has("goal") && root["goal"].has("goal_branch")) {
+    io::read_goal_with_branch(root["goal"], s);
   } else {
     s.goal = config(root["goal"]);
   }

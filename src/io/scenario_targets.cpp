@@ -9,6 +9,7 @@
 namespace apfstar {
 
 std::string TargetSpec::label() const {
+  if (index < 0) return "goal";
   return "target " + std::to_string(index) + (name.empty() ? "" : " ('" + name + "')");
 }
 
@@ -36,14 +37,18 @@ TargetSpec target(const Field& f, int index) {
   t.index = index;
   if (f.has("name")) t.name = f["name"].text();
   // Every error inside a target names it by index and name.
-  const auto named = [&](const std::string& what) { f.fail(t.label() + ": " + what); };
+  const auto named = [&](const std::string& what) { f.fail(index < 0 ? what : t.label() + ": " + what); };
   try {
-    f.only_keys({"name", "joints", "joints_deg", "position", "orientation", "goal_branch"});
+    if (index < 0) {
+      f.only_keys({"joints", "joints_deg", "position", "orientation", "goal_branch"});
+    } else {
+      f.only_keys({"name", "joints", "joints_deg", "position", "orientation", "goal_branch"});
+    }
   } catch (const InputError& e) {
     throw InputError(std::string(e.what()) + " (" + t.label() + ")");
   }
   ConfigSpec& c = t.config;
-  c.where = f.where() + ": " + t.label();
+  c.where = index < 0 ? f.where() : f.where() + ": " + t.label();
   const int given = int(f.has("joints")) + int(f.has("joints_deg")) + int(f.has("position"));
   if (given != 1) named("give exactly one of 'joints' (radians), 'joints_deg' or 'position'");
   if (f.has("orientation") && !f.has("position")) named("'orientation' goes with 'position' only");
@@ -78,6 +83,12 @@ void read_targets(const Field& root, Scenario& s) {
   if (n > kMaxTargets) list.fail("more than " + std::to_string(kMaxTargets) + " targets");
   for (std::size_t i = 0; i < n; ++i) s.targets.push_back(target(list.at(i), static_cast<int>(i)));
   s.goal = s.targets.back().config;
+}
+
+void read_goal_with_branch(const Field& goal, Scenario& s) {
+  const TargetSpec t = target(goal, -1);
+  s.goal = t.config;
+  s.goal_branch = t.goal_branch;
 }
 
 Frame read_tcp(const Field& f) {

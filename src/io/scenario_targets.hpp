@@ -12,6 +12,10 @@ namespace apfstar::io {
 /// target by index and name).
 void read_targets(const Field& root, Scenario& s);
 
+/// Reads a `goal` that gives `goal_branch` (a single goal as a task's target would be read) into
+/// s.goal and s.goal_branch.
+void read_goal_with_branch(const Field& goal, Scenario& s);
+
 /// `tcp: {position: [x, y, z], orientation: [w, x, y, z]}` in the flange frame; the position at
 /// most kMaxTcpOffsetM from the flange (kinematics/tcp.hpp).
 [[nodiscard]] Frame read_tcp(const Field& f);

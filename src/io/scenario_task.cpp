@@ -75,7 +75,11 @@ std::vector<Joints> usable(const CollisionModel& model, const ConfigSpec& spec, 
 
 }  // namespace
 
-bool is_task(const Scenario& scenario) { return !scenario.targets.empty() || scenario.tcp.has_value(); }
+bool is_task(const Scenario& scenario) {
+  // A pose goal is one too: its every IK branch is a candidate, chosen by the task's rule.
+  return !scenario.targets.empty() || scenario.tcp.has_value() || scenario.goal.orientation.has_value() ||
+         scenario.goal_branch.has_value();
+}
 
 Task resolve_task(const Scenario& scenario) {
   Task task;
@@ -85,8 +89,8 @@ Task resolve_task(const Scenario& scenario) {
   task.settings = scenario.planner;
   task.start = usable(*model, scenario.start, solutions(robot, task.tcp, scenario.start, Joints::Zero()), {}).front();
   std::vector<TargetSpec> targets = scenario.targets;
-  if (targets.empty()) {  // a single goal, planned as a task for its TCP
-    targets.push_back({scenario.goal, "goal", std::nullopt, 0});
+  if (targets.empty()) {  // a single goal, planned as a task of one target
+    targets.push_back({scenario.goal, "", scenario.goal_branch, -1});
   }
   const ForwardKinematics& fk = model->kinematics();
   Joints reference = task.start;

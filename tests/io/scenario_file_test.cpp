@@ -70,7 +70,7 @@ TEST(ScenarioFile, EveryBadInputHasOneMessageNamingTheKeyAndLine) {
             std::string::npos);
   EXPECT_EQ(error_of(kStartGoal + "obstacle: []\n"),
             "s.yaml: obstacle (line 3): unknown key 'obstacle' (allowed: robot, start, goal, "
-            "obstacles, floor, planner, tool, kind, name, description)");
+            "obstacles, floor, planner, tool, kind, name, description, targets)");
   EXPECT_EQ(error_of("start: {joints_deg: [0, 0, 0, 0, 0]}\ngoal: {joints: [0, 0, 0, 0, 0, 0]}\n"),
             "s.yaml: start.joints_deg (line 1): expected 6 numbers, got 5");
   EXPECT_EQ(

@@ -49,6 +49,8 @@ struct Scenario {
   ConfigSpec goal;  ///< for a task, its last target (what a single-goal reader sees)
   /// A task (`targets:` instead of `goal:`): the targets in order; empty for a single goal.
   std::vector<TargetSpec> targets;
+  /// The `goal`'s `goal_branch` (a single goal), pinning its IK branch.
+  std::optional<int> goal_branch;
   /// In the file's order, then the floor when `floor` turns it on. The paper's boxes and point
   /// sets are already their bounding spheres (Eq. 3, Welzl).
   std::vector<Obstacle> obstacles;
