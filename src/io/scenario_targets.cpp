@@ -17,6 +17,8 @@ namespace io {
 namespace {
 
 constexpr std::size_t kMaxTargets = 1000;
+/// The longest approach or retreat (m).
+constexpr double kMaxLinearMoveM = 0.5;
 
 /// [w, x, y, z] of length 1 within 1e-6 (as every orientation of a scenario), normalised.
 Eigen::Quaterniond unit_orientation(const Field& o) {
@@ -42,7 +44,7 @@ TargetSpec target(const Field& f, int index) {
     if (index < 0) {
       f.only_keys({"joints", "joints_deg", "position", "orientation", "goal_branch"});
     } else {
-      f.only_keys({"name", "joints", "joints_deg", "position", "orientation", "goal_branch"});
+      f.only_keys({"name", "joints", "joints_deg", "position", "orientation", "goal_branch", "approach", "retreat"});
     }
   } catch (const InputError& e) {
     throw InputError(std::string(e.what()) + " (" + t.label() + ")");
@@ -66,6 +68,20 @@ TargetSpec target(const Field& f, int index) {
       if (!f.has("position")) f["goal_branch"].fail("'goal_branch' goes with 'position' only (joints are one branch)");
       t.goal_branch = f["goal_branch"].integer(0, kIkBranches - 1);
     }
+    for (const char* key : {"approach", "retreat"}) {
+      if (!f.has(key)) continue;
+      const Field m = f[key];
+      m.only_keys({"distance_m"});
+      const double d = m["distance_m"].positive_length_m();
+      if (d > kMaxLinearMoveM) {
+        m["distance_m"].fail("must be at most " + std::to_string(kMaxLinearMoveM).substr(0, 3) + " m, got " +
+                             m["distance_m"].node().Scalar());
+      }
+      if (!f.has("orientation") && f.has("position")) {
+        m.fail(std::string("an ") + key + " runs along the tool's z axis: give the target an 'orientation'");
+      }
+      (std::string(key) == "approach" ? t.approach_m : t.retreat_m) = d;
+    }
   } catch (const InputError& e) {
     throw InputError(std::string(e.what()) + " (" + t.label() + ")");
   }
@@ -82,6 +98,10 @@ void read_targets(const Field& root, Scenario& s) {
   if (n == 0) list.fail("the list of targets is empty: give at least one target");
   if (n > kMaxTargets) list.fail("more than " + std::to_string(kMaxTargets) + " targets");
   for (std::size_t i = 0; i < n; ++i) s.targets.push_back(target(list.at(i), static_cast<int>(i)));
+  if (s.targets.back().retreat_m) {
+    list.at(n - 1)["retreat"].fail(s.targets.back().label() +
+                                   ": the last target has a retreat, which needs a leg after it: add a target");
+  }
   s.goal = s.targets.back().config;
 }
 

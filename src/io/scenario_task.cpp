@@ -1,11 +1,13 @@
 #include "apfstar/io/scenario_task.hpp"
 
+#include <algorithm>
 #include <sstream>
 
 #include "apfstar/core/error.hpp"
 #include "apfstar/kinematics/ik_branch.hpp"
 #include "apfstar/kinematics/inverse.hpp"
 #include "apfstar/kinematics/tcp.hpp"
+#include "apfstar/pipeline/linear_move.hpp"
 
 namespace apfstar {
 namespace {
@@ -73,6 +75,40 @@ std::vector<Joints> usable(const CollisionModel& model, const ConfigSpec& spec, 
                    (p.distance_m < 0 ? " overlap by " + fmt(-p.distance_m) + " m" : " touch") + more);
 }
 
+/// The approach and retreat of every candidate (pipeline/linear_move.hpp), along the tool's z
+/// axis at the target: the candidates whose lines fail are dropped; when none is left, the first
+/// one's reason is the error.
+void linear_moves(const CollisionModel& model, const Task& task, const TargetSpec& t, TaskTarget& target) {
+  std::vector<Joints> kept;
+  std::string first_error;
+  const double margin = task.settings.clearance_margin_m;
+  for (const Joints& q : target.candidates) {
+    const Vec3 z = tcp_pose(model.kinematics(), task.tcp, q).rotation.col(2);
+    LinearMove in, out;
+    if (t.approach_m) {
+      in = linear_move(model, task.tcp, q, -*t.approach_m * z, margin);  // from the target back
+      if (in.error.empty()) std::reverse(in.path.begin(), in.path.end());
+    }
+    if (t.retreat_m && in.error.empty()) out = linear_move(model, task.tcp, q, -*t.retreat_m * z, margin);
+    const std::string& error = !in.error.empty() ? in.error : out.error;
+    if (!error.empty()) {
+      if (first_error.empty())
+        first_error = std::string(in.error.empty() ? "the retreat: " : "the approach (from the target back): ") + error;
+      continue;
+    }
+    kept.push_back(q);
+    if (t.approach_m) target.approach.push_back(std::move(in.path));
+    if (t.retreat_m) target.retreat.push_back(std::move(out.path));
+  }
+  if (kept.empty()) {
+    const std::string more = target.candidates.size() > 1 ? " (and for every other IK solution, " +
+                                                                std::to_string(target.candidates.size() - 1) + " more)"
+                                                          : "";
+    throw InputError(t.config.where + ": " + first_error + more);
+  }
+  target.candidates = std::move(kept);
+}
+
 }  // namespace
 
 bool is_task(const Scenario& scenario) {
@@ -90,7 +126,11 @@ Task resolve_task(const Scenario& scenario) {
   task.start = usable(*model, scenario.start, solutions(robot, task.tcp, scenario.start, Joints::Zero()), {}).front();
   std::vector<TargetSpec> targets = scenario.targets;
   if (targets.empty()) {  // a single goal, planned as a task of one target
-    targets.push_back({scenario.goal, "", scenario.goal_branch, -1});
+    TargetSpec goal;
+    goal.config = scenario.goal;
+    goal.goal_branch = scenario.goal_branch;
+    goal.index = -1;
+    targets.push_back(goal);
   }
   const ForwardKinematics& fk = model->kinematics();
   Joints reference = task.start;
@@ -99,6 +139,7 @@ Task resolve_task(const Scenario& scenario) {
     target.name = t.name;
     target.label = t.label();
     target.candidates = usable(*model, t.config, solutions(robot, task.tcp, t.config, reference), t.goal_branch);
+    if (t.approach_m || t.retreat_m) linear_moves(*model, task, t, target);
     reference = target.candidates.front();
     if (t.config.kind == ConfigSpec::Kind::kJoints) {
       target.tcp_target = tcp_pose(fk, task.tcp, t.config.joints);

@@ -44,7 +44,7 @@ double memo_cost(const Task& task, CostMemo& memo, std::size_t k, std::size_t p,
     }
   }
   double& v = memo[k][p][c];
-  if (std::isnan(v)) v = leg_cost(task, task.targets[k - 1].candidates[p], task.targets[k].candidates[c]);
+  if (std::isnan(v)) v = leg_cost(task, task.targets[k - 1].exit(p), task.targets[k].entry(c));
   return v;
 }
 
@@ -65,7 +65,7 @@ std::vector<int> choose(const Task& task, const Joints& from, std::size_t first,
     for (std::size_t c = 0; c < cands.size(); ++c) {
       if (is_excluded(excluded, k, static_cast<int>(c))) continue;
       if (k == 0) {
-        cost[k][c] = leg_cost(task, from, cands[c]);
+        cost[k][c] = leg_cost(task, from, task.targets[first].entry(c));
         continue;
       }
       const std::vector<Joints>& prev = task.targets[first + k - 1].candidates;
@@ -115,6 +115,7 @@ TaskResult run_task(const Task& task, const PipelineOptions& options) {
     const TaskTarget& target = task.targets[k];
     std::vector<std::vector<int>> excluded(1);
     std::optional<PipelineResult> leg_result;
+    std::size_t chosen = 0;
     TaskLeg leg;
     leg.name = target.name;
     leg.label = target.label;
@@ -123,9 +124,9 @@ TaskResult run_task(const Task& task, const PipelineOptions& options) {
       const int c = choose(task, current, k, excluded, memo).front();
       if (c < 0) break;  // every solution tried
       ++leg.attempts;
-      const Joints& goal = target.candidates[static_cast<std::size_t>(c)];
-      leg_result = run_pipeline(make_problem(task.model, current, goal, task.settings), leg_options);
-      leg.goal = goal;
+      chosen = static_cast<std::size_t>(c);
+      leg_result = run_pipeline(make_problem(task.model, current, target.entry(chosen), task.settings), leg_options);
+      leg.goal = target.candidates[chosen];
       leg.planning_time_s += leg_result->planner.planning_time_s;
       whole.planner.iterations += leg_result->planner.iterations;
       whole.planner.local_minima += leg_result->planner.local_minima;
@@ -142,12 +143,18 @@ TaskResult run_task(const Task& task, const PipelineOptions& options) {
     leg.branch = ik_branch(model.robot(), leg.goal);
     whole.planner.planner = r.planner.planner;
     whole.planner.status = r.planner.status;
-    leg.start_index = path.empty() ? 0 : static_cast<int>(path.size()) - 1;
+    leg.start_index = out.legs.empty() ? 0 : out.legs.back().end_index;  // the retreat belongs to this leg
     append(raw_path, r.planner.path);
     append(path, r.path);
+    const bool ok = r.success();
+    if (ok && !target.approach.empty()) {  // the linear approach, certified when the task was made
+      append(raw_path, target.approach[chosen]);
+      append(path, target.approach[chosen]);
+    }
     leg.end_index = static_cast<int>(path.size()) - 1;
-    leg.path_length_m = tcp_path_length_m(fk, task.tcp, r.path);
-    const Frame reached = tcp_pose(fk, task.tcp, r.path.back());
+    leg.path_length_m = tcp_path_length_m(
+        fk, task.tcp, std::vector<Joints>(path.begin() + leg.start_index, path.begin() + leg.end_index + 1));
+    const Frame reached = tcp_pose(fk, task.tcp, path.back());
     leg.target_error_m = (reached.origin_m - target.tcp_target.origin_m).norm();
     if (target.has_orientation) {
       leg.orientation_error_rad = rotation_angle_rad(reached.rotation, target.tcp_target.rotation);
@@ -166,9 +173,13 @@ TaskResult run_task(const Task& task, const PipelineOptions& options) {
     whole.times.planning_s += r.times.planning_s;
     whole.times.measuring_s += r.times.measuring_s;
     whole.times.shortening_s += r.times.shortening_s;
-    const bool ok = r.success();
     out.legs.push_back(leg);
-    current = r.path.back();
+    current = path.back();
+    if (ok && !target.retreat.empty()) {  // the next leg's first centimetres: the linear retreat
+      append(raw_path, target.retreat[chosen]);
+      append(path, target.retreat[chosen]);
+      current = path.back();
+    }
     if (!ok) {
       out.message = "leg " + std::to_string(k) + " to " + target.label + " failed (" + leg.status + ", " +
                     std::to_string(leg.attempts) + " IK solution(s) tried): " + r.planner.message;

@@ -482,6 +482,43 @@ std::vector<Case> cases() {
        "fk --joints-deg 0,0,0,0,0,0 --tcp 0,0,0.7",
        2,
        {"^apfstar: error: --tcp: the tool centre point is 0.7 m from the flange, more than the bound of 0.5 m"}},
+      {"E-TSK-13",
+       {{"s.yaml", text(kTaskStart + "targets:\n  - {name: out, position: [0.35, 0, 0.3], orientation: [0, 1, 0, 0], "
+                                     "approach: {distance_m: 0.45}}\n")}},
+       kPlan,
+       2,
+       {"s.yaml: targets\\[0\\] \\(line 3\\): target 0 \\('out'\\): the approach \\(from the target back\\): the "
+        "straight line leaves the workspace at [0-9.]+ m of 0.45 m from the line's start"}},
+      {"E-TSK-14",
+       {{"s.yaml", text(kTaskStart + "obstacles:\n  - {name: ball, center: [0.35, 0.15, 0.48], radius: 0.005}\n"
+                                     "targets:\n  - {name: hit, position: [0.35, 0.15, 0.25], orientation: [0, 1, 0, "
+                                     "0], approach: {distance_m: 0.25}}\n")}},
+       kPlan,
+       2,
+       {"s.yaml: targets\\[0\\] \\(line 5\\): target 0 \\('hit'\\): the approach \\(from the target back\\): the "
+        "straight line collides at [0-9.]+ m of 0.25 m from the line's start: link '[a-z_]+' and obstacle [0-9]+ "
+        "\\('ball'\\) come within 0.005 m"}},
+      {"E-TSK-15",
+       {{"s.yaml", text(kTaskStart + "targets:\n  - {name: p, position: [0.35, 0.15, 0.25], approach: {distance_m: "
+                                     "0.1}}\n")}},
+       kPlan,
+       2,
+       {"s.yaml: targets\\[0\\].approach \\(line 3\\): an approach runs along the tool's z axis: give the target an "
+        "'orientation' \\(target 0 \\('p'\\)\\)"}},
+      {"E-TSK-16",
+       {{"s.yaml", text(kTaskStart + "targets:\n  - {name: last, position: [0.35, 0.15, 0.25], orientation: [0, 1, 0, "
+                                     "0], retreat: {distance_m: 0.1}}\n")}},
+       kPlan,
+       2,
+       {"s.yaml: targets\\[0\\].retreat \\(line 3\\): target 0 \\('last'\\): the last target has a retreat, which "
+        "needs a leg after it: add a target"}},
+      {"E-TSK-17",
+       {{"s.yaml", text(kTaskStart + "targets:\n  - {name: long, position: [0.35, 0.15, 0.25], orientation: [0, 1, 0, "
+                                     "0], approach: {distance_m: 0.7}}\n")}},
+       kPlan,
+       2,
+       {"s.yaml: targets\\[0\\].approach.distance_m \\(line 3\\): must be at most 0.5 m, got 0.7 \\(target 0 "
+        "\\('long'\\)\\)"}},
       {"E-CLI-01", {}, "plann {d}/s.yaml", 2, {"^apfstar: error: unknown command 'plann' \\(commands: fk, ik,"}},
       {"E-CLI-02",
        {{"s.yaml", text(kOk)}},

@@ -41,7 +41,7 @@ TEST(CliTask, ThePickAndPlaceReportsEveryLegAndMeetsEveryTarget) {
   const std::string dir = test::temp_dir("task_pick_place");
   const auto r = run_apfstar("plan " + kPickPlace + " --no-view --export rapid,trajectory-json --out " + dir);
   ASSERT_EQ(r.status, 0) << r.out << r.err;
-  EXPECT_NE(r.out.find("reached all 7 targets"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("reached all 6 targets"), std::string::npos) << r.out;
   const auto report = nlohmann::json::parse(test::slurp(dir + "/report.json"));
   EXPECT_TRUE(report["success"].get<bool>());
   const Scenario s = load_scenario(kPickPlace);

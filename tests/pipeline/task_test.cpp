@@ -5,6 +5,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <random>
 
 #include "apfstar/collision/motion_check.hpp"
@@ -12,6 +13,7 @@
 #include "apfstar/io/scenario_task.hpp"
 #include "apfstar/kinematics/ik_branch.hpp"
 #include "apfstar/kinematics/inverse.hpp"
+#include "apfstar/pipeline/linear_move.hpp"
 #include "test_support.hpp"
 
 namespace apfstar {
@@ -62,6 +64,39 @@ void expect_targets_met(const Scenario& s, const Task& task, const TaskResult& r
   EXPECT_EQ(path.back(), r.legs.back().goal);
 }
 
+/// The approach (retreat) samples before (after) a target: the TCP on the straight line along the
+/// tool's z axis there, at the target's orientation, by dh_tcp.
+void expect_linear_moves(const Scenario& s, const Task& task, const TaskResult& r) {
+  int lines = 0;
+  for (std::size_t k = 0; k < r.legs.size(); ++k) {
+    const TargetSpec& spec = s.targets[k];
+    if (!spec.approach_m && !spec.retreat_m) continue;
+    ++lines;
+    const Eigen::Isometry3d at = dh_tcp(s.robot, r.legs[k].goal, task.tcp);
+    const Vec3 z = at.linear().col(2);
+    const auto on_line = [&](std::size_t i, double d) {
+      const Eigen::Isometry3d x = dh_tcp(s.robot, r.whole.path[i], task.tcp);
+      const Vec3 v = x.translation() - at.translation();
+      EXPECT_LT((v - v.dot(z) * z).norm(), 1e-9) << "off the line at waypoint " << i;
+      EXPECT_LE(v.dot(z), 1e-9) << "the line is behind the target, along -z";
+      EXPECT_GE(v.dot(z), -d - 1e-9);
+      EXPECT_LT(Eigen::AngleAxisd(Mat3(x.linear().transpose() * at.linear())).angle(), 1e-9);
+    };
+    const std::size_t end = static_cast<std::size_t>(r.legs[k].end_index);
+    if (spec.approach_m) {
+      const auto n = static_cast<std::size_t>(std::ceil(*spec.approach_m / kLinearStepM - 1e-9));
+      for (std::size_t i = end - n; i <= end; ++i) on_line(i, *spec.approach_m);
+      const Eigen::Isometry3d first = dh_tcp(s.robot, r.whole.path[end - n], task.tcp);
+      EXPECT_NEAR((first.translation() - at.translation()).norm(), *spec.approach_m, 1e-9);
+    }
+    if (spec.retreat_m) {
+      const auto n = static_cast<std::size_t>(std::ceil(*spec.retreat_m / kLinearStepM - 1e-9));
+      for (std::size_t i = end; i <= end + n; ++i) on_line(i, *spec.retreat_m);
+    }
+  }
+  EXPECT_GT(lines, 0);
+}
+
 TEST(Task, ThePickAndPlaceExampleMeetsEveryTargetOfItsTcp) {
   const Scenario s = load_scenario(test::source_path("scenarios/task-pick-and-place.yaml"));
   ASSERT_GE(s.targets.size(), 6u);
@@ -74,6 +109,7 @@ TEST(Task, ThePickAndPlaceExampleMeetsEveryTargetOfItsTcp) {
   EXPECT_TRUE(check_path(*task.model, r.whole.path).collision_free);
   EXPECT_TRUE(r.whole.trajectory.has_value());
   expect_targets_met(s, task, r);
+  expect_linear_moves(s, task, r);
 }
 
 /// A pose over the robot whose nearest solution (shoulder front) and its wrist flip are blocked at
@@ -174,9 +210,9 @@ TEST(Task, AFailedLegIsRetriedOnAnotherSolutionElseStopsTheTask) {
   const Joints b1 = Joints(-20, 10, 0, 0, 30, 0) * (kPi / 180.0);
   const Joints b2 = Joints(-25, 10, 0, 0, 30, 0) * (kPi / 180.0);
   const Joints c = Joints(0, 20, 10, 0, 30, 0) * (kPi / 180.0);
-  task.targets = {{"a", "target 0 ('a')", {a}, {}, false},
-                  {"b", "target 1 ('b')", {b1, b2}, {}, false},
-                  {"c", "target 2 ('c')", {c}, {}, false}};
+  task.targets = {{"a", "target 0 ('a')", {a}, {}, false, {}, {}},
+                  {"b", "target 1 ('b')", {b1, b2}, {}, false, {}, {}},
+                  {"c", "target 2 ('c')", {c}, {}, false, {}, {}}};
   for (auto& t : task.targets) t.tcp_target.origin_m = task.model->kinematics().flange_position(t.candidates[0]);
   task.targets[1].tcp_target.origin_m = task.model->kinematics().flange_position(b2);
   PipelineOptions o;

@@ -29,7 +29,10 @@ struct TargetSpec {
   ConfigSpec config;
   std::string name;                ///< optional
   std::optional<int> goal_branch;  ///< pins the IK branch (0..7, kinematics/ik_branch.hpp)
-  int index = 0;                   ///< its place in `targets`, from 0
+  /// `approach: {distance_m}` / `retreat: {distance_m}`: the last (the next leg's first) metres
+  /// move the TCP in a straight line along the tool's z axis (pipeline/linear_move.hpp).
+  std::optional<double> approach_m, retreat_m;
+  int index = 0;  ///< its place in `targets`, from 0
 
   /// "target 2 ('pick')" (or "target 2"), for messages and reports.
   [[nodiscard]] std::string label() const;

@@ -28,6 +28,17 @@ struct TaskTarget {
   /// The TCP pose the target asks for; its rotation counts only when has_orientation.
   Frame tcp_target;
   bool has_orientation = false;
+  /// Per candidate, the linear approach's joint path ending on it ([entry, ..., candidate]) and
+  /// the retreat's starting on it ([candidate, ..., exit]) (pipeline/linear_move.hpp); empty
+  /// without an approach (a retreat).
+  std::vector<std::vector<Joints>> approach, retreat;
+
+  /// Where a leg to candidate c is planned to: the approach's first sample, else the candidate.
+  [[nodiscard]] const Joints& entry(std::size_t c) const {
+    return approach.empty() ? candidates[c] : approach[c].front();
+  }
+  /// Where the leg after candidate c starts its planning: the retreat's last sample, else c.
+  [[nodiscard]] const Joints& exit(std::size_t c) const { return retreat.empty() ? candidates[c] : retreat[c].back(); }
 };
 
 struct Task {
@@ -45,7 +56,8 @@ inline constexpr double kBlockedLegPenaltyRad = kPi;
 
 /// The branch choice from `from` for targets first.. (the candidate index of each, -1 for a
 /// target whose candidates are all excluded). The cost of a choice is the sum over its legs of
-/// |q_b - q_a| (Euclidean, rad) plus kBlockedLegPenaltyRad for each leg whose straight segment
+/// |q_b - q_a| (Euclidean, rad; from the exit of a target to the entry of the next, the linear
+/// moves being fixed by the candidates) plus kBlockedLegPenaltyRad for each leg whose straight segment
 /// is not certified collision-free (check_segment with the settings' clearance margin); the
 /// cheapest is found exactly by dynamic programming over the targets (ties: the earlier
 /// candidate). `excluded[k]` lists the candidates of target first + k not to use.
@@ -55,9 +67,9 @@ inline constexpr double kBlockedLegPenaltyRad = kPi;
 struct TaskLeg {
   std::string name;
   std::string label;
-  int start_index = 0;  ///< into TaskResult::whole.path
-  int end_index = 0;
-  double path_length_m = 0.0;  ///< of the TCP along the leg's final path
+  int start_index = 0;         ///< into TaskResult::whole.path (the target before's index, with its retreat after it)
+  int end_index = 0;           ///< the target's waypoint (its approach just before it)
+  double path_length_m = 0.0;  ///< of the TCP along path[start_index..end_index]
   double planning_time_s = 0.0;
   double target_error_m = 0.0;                  ///< |TCP at the leg's end - the target's position|
   std::optional<double> orientation_error_rad;  ///< for targets with an orientation (poses, joints)
