@@ -67,6 +67,7 @@ int run(const Options& o) {
   source.scenario = report.scenario;
   source.report = o.report;
   source.zone = o.zone;
+  source.stops = report.stops;
   const std::string text = export_text(*format, source);
 
   if (out == "-") {

@@ -103,7 +103,10 @@ int run(const Options& o) {
   // Exports beside the report (computed before anything is written: a failure writes nothing).
   std::vector<std::pair<std::string, std::string>> export_files;
   if (timed && !exports.empty()) {
-    const ExportSource source = export_source(problem, result, o.scenario, o.out + "/report.json");
+    ExportSource source = export_source(problem, result, o.scenario, o.out + "/report.json");
+    if (task_result) {
+      for (const TaskLeg& leg : task_result->legs) source.stops.push_back({leg.end_index, leg.name});
+    }
     nlohmann::json names = nlohmann::json::array();
     for (const ExportFormat f : exports) {
       export_files.emplace_back(o.out + "/" + export_file_name(f), export_text(f, source));

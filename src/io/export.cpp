@@ -234,6 +234,7 @@ std::string export_text(ExportFormat format, const ExportSource& source) {
   rs.zone = source.zone;
   rs.clearance_m = source.clearance_m;
   rs.v_tcp_mm_s = 1000.0 * peak_m_s;
+  rs.stops = source.stops;
   RapidProgram program = rapid_program(model, source.path, rs);
   char buf[256];
   std::vector<std::string>& c = program.comments;
@@ -289,6 +290,16 @@ PlanReport read_plan_report(const std::string& file) {
   r.planner = j.contains("planner") && j["planner"].is_string() ? j["planner"].get<std::string>() : "";
   if (!j.contains("scenario") || !j["scenario"].is_string()) throw InputError(file + ": scenario: missing");
   r.scenario = j["scenario"].get<std::string>();
+  if (j.contains("legs") && j["legs"].is_array()) {  // a task: its targets are fine, named targets
+    for (std::size_t k = 0; k < j["legs"].size(); ++k) {
+      const nlohmann::json& leg = j["legs"][k];
+      if (!leg.is_object() || !leg.contains("end_index") || !leg["end_index"].is_number_integer()) {
+        throw InputError(file + ": legs[" + std::to_string(k) + "].end_index: expected a whole number");
+      }
+      const std::string name = leg.contains("name") && leg["name"].is_string() ? leg["name"].get<std::string>() : "";
+      r.stops.push_back({leg["end_index"].get<int>(), name});
+    }
+  }
   r.document = std::move(j);
   return r;
 }

@@ -1,6 +1,7 @@
 // The ABB RAPID module of a path (export.hpp): joint targets decimated from the path with their
 // motions certified, zones sized to the clearance, and the reader that checks a module back.
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <cstdio>
 #include <map>
@@ -65,12 +66,29 @@ RapidProgram rapid_program(const CollisionModel& model, std::span<const Joints> 
   // for clearance_m less 0.1 mm (or none), plus the single-precision rounding and 2e-5 m.
   checks.margin_m =
       std::max(0.0, settings.clearance_m - kRoundingAllowanceM) + 2e-5 + rounding_rad * closing_rate_m_per_rad(model);
+  // A task's targets: fine, named, never jumped over.
+  std::map<std::size_t, std::string> stops;
+  for (std::size_t k = 0; k < settings.stops.size(); ++k) {
+    const RapidStop& st = settings.stops[k];
+    if (st.waypoint < 0 || static_cast<std::size_t>(st.waypoint) >= n) {
+      throw InputError("rapid: target " + std::to_string(k) + " is at waypoint " + std::to_string(st.waypoint) +
+                       ", beyond the path's " + std::to_string(n));
+    }
+    std::string id = "t_" + std::to_string(k);
+    if (!st.name.empty()) id += "_";
+    for (const char ch : st.name) {
+      if (id.size() >= 32) break;  // RAPID identifiers: at most 32 characters
+      id += std::isalnum(static_cast<unsigned char>(ch)) ? ch : '_';
+    }
+    stops[static_cast<std::size_t>(st.waypoint)] = id;
+  }
   RapidProgram p;
   p.module_name = settings.module_name;
   p.v_tcp_mm_s = settings.v_tcp_mm_s;
   p.comments = settings.comments;
   p.waypoints = static_cast<int>(n);
-  p.targets.push_back({rounded[0], "fine", 0, 0.0});
+  p.targets.push_back({rounded[0], "fine", 0, 0.0, ""});
+  if (stops.count(0)) p.targets[0].name = stops[0];
   {
     const SegmentCheck c = check_segment(model, rounded[0], rounded[0], checks);
     if (!c.collision_free)
@@ -80,11 +98,14 @@ RapidProgram rapid_program(const CollisionModel& model, std::span<const Joints> 
   std::size_t i = 0;
   while (i + 1 < n) {
     bool found = false;
-    for (std::size_t j = n - 1; j > i; --j) {
+    const auto next_stop = stops.upper_bound(i);
+    const std::size_t last = next_stop == stops.end() ? n - 1 : next_stop->first;
+    for (std::size_t j = last; j > i; --j) {
       if (rounded[j] == rounded[i] && j + 1 < n) continue;
       const SegmentCheck c = check_segment(model, rounded[i], rounded[j], checks);
       if (!c.collision_free) continue;
-      p.targets.push_back({rounded[j], "fine", static_cast<int>(j), c.min_clearance_m});
+      p.targets.push_back({rounded[j], "fine", static_cast<int>(j), c.min_clearance_m, ""});
+      if (const auto st = stops.find(j); st != stops.end()) p.targets.back().name = st->second;
       i = j;
       found = true;
       break;
@@ -99,6 +120,7 @@ RapidProgram rapid_program(const CollisionModel& model, std::span<const Joints> 
   // Zones of the fly-by targets.
   const ForwardKinematics& fk = model.kinematics();
   for (std::size_t k = 1; k + 1 < p.targets.size(); ++k) {
+    if (!p.targets[k].name.empty()) continue;  // a task's target: a fine point
     if (settings.zone != "auto") {
       p.targets[k].zone = settings.zone;
       continue;
@@ -126,6 +148,7 @@ std::string rapid_module(const RapidProgram& program, int decimals) {
   out << "    CONST speeddata v_apfstar := [" << v << ",500,5000,1000];\n";
   const int width = program.targets.size() > 10 ? (program.targets.size() > 100 ? 3 : 2) : 1;
   auto target_name = [&](std::size_t k) {
+    if (!program.targets[k].name.empty()) return program.targets[k].name;
     char b[32];
     std::snprintf(b, sizeof b, "jt_%0*zu", width, k);
     return std::string(b);

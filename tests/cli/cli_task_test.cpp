@@ -81,6 +81,17 @@ TEST(CliTask, ThePickAndPlaceReportsEveryLegAndMeetsEveryTarget) {
   const RapidModuleFile mod = read_rapid_module(test::slurp(dir + "/program.mod"), "program.mod");
   EXPECT_FALSE(mod.targets_rad.empty());
   EXPECT_LT((mod.targets_rad.back() - joints_of(path.back())).norm(), 1e-5);
+  // Every task target is a fine point of its own, named after the target.
+  for (std::size_t k = 0; k < legs.size(); ++k) {
+    const Joints q = joints_of(path.at(legs[k]["end_index"].get<std::size_t>()));
+    bool found = false;
+    for (std::size_t t = 0; t < mod.targets_rad.size(); ++t) {
+      found = found || ((mod.targets_rad[t] - q).norm() < 1e-5 && mod.zones[t] == "fine");
+    }
+    EXPECT_TRUE(found) << "target " << k;
+  }
+  const std::string module_text = test::slurp(dir + "/program.mod");
+  EXPECT_NE(module_text.find("MoveAbsJ t_2_pick\\NoEOffs, v_apfstar, fine"), std::string::npos) << module_text;
   // The report stands for its scenario: check certifies the whole path from it.
   const auto check = run_apfstar("check " + dir + "/report.json --path " + dir + "/report.json");
   EXPECT_EQ(check.status, 0) << check.out << check.err;

@@ -56,6 +56,13 @@ struct RapidZone {
 };
 [[nodiscard]] const std::vector<RapidZone>& rapid_zones();
 
+/// A waypoint that must be a target of its own, a fine point, named: a task's target (the
+/// waypoint at its leg's end_index, pipeline/task.hpp).
+struct RapidStop {
+  int waypoint = 0;
+  std::string name;  ///< the task target's name ("" for none): the jointtarget is t_K_NAME
+};
+
 struct RapidSettings {
   std::string module_name = "apfstar_path";
   /// "auto" (a predefined zone per fly-by target, below), "fine" (stop at every target: every
@@ -69,6 +76,9 @@ struct RapidSettings {
   double v_tcp_mm_s = 1000.0;
   /// Comment lines written at the top of the module (without the leading '!').
   std::vector<std::string> comments;
+  /// Waypoints kept as fine, named targets (a task's targets, in order); the decimation never
+  /// jumps over one.
+  std::vector<RapidStop> stops;
 };
 
 struct RapidTarget {
@@ -76,6 +86,7 @@ struct RapidTarget {
   std::string zone;                    ///< "fine" or a predefined zone name
   int waypoint = 0;                    ///< index of the path waypoint it stands for
   double clearance_m = 0.0;            ///< smallest clearance met certifying the motion into it
+  std::string name;                    ///< the jointtarget's name; "" for jt_K
 };
 
 struct RapidProgram {
@@ -127,6 +138,7 @@ struct ExportSource {
   double clearance_m = 0.0;               ///< kept by the RAPID targets' motions
   std::string planner, scenario, report;  ///< for the RAPID module's comments
   std::string zone = "auto";
+  std::vector<RapidStop> stops;  ///< a task's targets (RapidSettings::stops)
 };
 
 [[nodiscard]] std::string export_text(ExportFormat format, const ExportSource& source);
@@ -143,8 +155,9 @@ struct PlanReport {
   std::vector<Joints> path;
   TimingSettings timing;
   std::string planner;
-  std::string scenario;     ///< the scenario file as `plan` was given it
-  nlohmann::json document;  ///< the whole report (for scenario_of_report)
+  std::string scenario;          ///< the scenario file as `plan` was given it
+  nlohmann::json document;       ///< the whole report (for scenario_of_report)
+  std::vector<RapidStop> stops;  ///< a task's targets: its `legs`' end_index and name
 };
 [[nodiscard]] PlanReport read_plan_report(const std::string& file);
 
