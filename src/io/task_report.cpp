@@ -1,6 +1,7 @@
 #include "apfstar/io/task_report.hpp"
 
 #include "apfstar/io/report_file.hpp"
+#include "apfstar/kinematics/ik_branch.hpp"
 
 namespace apfstar {
 
@@ -23,6 +24,8 @@ nlohmann::json task_report_json(const Task& task, const TaskResult& result, cons
     l["status"] = leg.status;
     l["goal_joints"] = std::vector<double>(leg.goal.data(), leg.goal.data() + kDof);
     l["ik_branch"] = leg.branch;
+    const Confdata cf = abb_confdata(task.model->robot(), leg.goal);
+    l["confdata"] = {cf.cf1, cf.cf4, cf.cf6, cf.cfx};
     l["ik_solutions_tried"] = leg.attempts;
     legs.push_back(std::move(l));
   }

@@ -25,4 +25,9 @@ int ik_branch(const Robot& robot, const Joints& q) {
   return (back ? 4 : 0) + (elbow ? 2 : 0) + (flipped ? 1 : 0);
 }
 
+Confdata abb_confdata(const Robot& robot, const Joints& q) {
+  const auto quadrant = [](double q_rad) { return static_cast<int>(std::floor(q_rad / (kPi / 2) + 1e-12)); };
+  return {quadrant(q[0]), quadrant(q[3]), quadrant(q[5]), ik_branch(robot, q)};
+}
+
 }  // namespace apfstar

@@ -52,6 +52,17 @@ TEST(IkBranch, TheTwoPiCopiesOfAJointKeepTheBranch) {
   }
 }
 
+TEST(IkBranch, ConfdataQuadrantsAreFloorsOfNinetyDegrees) {
+  const Robot robot = irb120();
+  const Joints q = Joints(95, 10, 0, -30, 40, -200) * (kPi / 180.0);
+  const Confdata c = abb_confdata(robot, q);
+  EXPECT_EQ(c.cf1, 1);
+  EXPECT_EQ(c.cf4, -1);
+  EXPECT_EQ(c.cf6, -3);
+  EXPECT_EQ(c.cfx, ik_branch(robot, q));
+  EXPECT_EQ(abb_confdata(robot, Joints::Zero()).cfx, 0) << "home: front, in front of the lower arm, axis 5 at 0";
+}
+
 TEST(IkBranch, IsMinusOneForARobotWithoutTheClosedForm) {
   Robot bent = irb120();
   bent.joints[1].alpha_rad = 0.3;  // no longer ortho-parallel

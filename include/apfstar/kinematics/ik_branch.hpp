@@ -17,4 +17,13 @@ inline constexpr int kIkBranches = 8;
 /// The branch (0..7) of q, or -1 for a robot without the closed form (a URDF chain).
 [[nodiscard]] int ik_branch(const Robot& robot, const Joints& q);
 
+/// ABB's configuration data (`confdata`) of q: cf1, cf4 and cf6 the quadrants of joints 1, 4
+/// and 6 (floor(q / 90 deg): 0 for [0, 90), -1 for [-90, 0), ...), and cfx the branch, whose bits
+/// are ABB's table for cfx: the wrist centre behind axis 1 (4), behind the lower arm (2), axis 5
+/// negative (1). Joint values are the robot's (0 at home, as the controller counts them).
+struct Confdata {
+  int cf1 = 0, cf4 = 0, cf6 = 0, cfx = 0;
+};
+[[nodiscard]] Confdata abb_confdata(const Robot& robot, const Joints& q);
+
 }  // namespace apfstar
