@@ -68,6 +68,8 @@ int run(const Options& o) {
   source.report = o.report;
   source.zone = o.zone;
   source.stops = report.stops;
+  source.lines = report.lines;
+  source.tcp = report.tcp;
   const std::string text = export_text(*format, source);
 
   if (out == "-") {

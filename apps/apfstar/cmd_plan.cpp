@@ -76,6 +76,7 @@ int run(const Options& o) {
   PipelineResult result;
   nlohmann::json report;
   std::optional<TaskResult> task_result;
+  Frame task_tcp;
   if (is_task(scenario)) {
     const Task task = resolve_task(scenario);
     // The trajectory's sample count is capped (docs/errors.md, E-LIM-13): refused before planning.
@@ -85,6 +86,7 @@ int run(const Options& o) {
       from = t.candidates.front();
     }
     task_result = run_task(task, options);
+    task_tcp = task.tcp;
     problem = task_result->problem;
     result = task_result->whole;
     report = task_report_json(task, *task_result, o.scenario);
@@ -105,7 +107,12 @@ int run(const Options& o) {
   if (timed && !exports.empty()) {
     ExportSource source = export_source(problem, result, o.scenario, o.out + "/report.json");
     if (task_result) {
-      for (const TaskLeg& leg : task_result->legs) source.stops.push_back({leg.end_index, leg.name});
+      for (const TaskLeg& leg : task_result->legs) {
+        source.stops.push_back({leg.end_index, leg.name});
+        if (leg.approach_index >= 0) source.lines.push_back({leg.approach_index, leg.end_index});
+        if (leg.retreat_index >= 0) source.lines.push_back({leg.end_index, leg.retreat_index});
+      }
+      source.tcp = task_tcp;
     }
     nlohmann::json names = nlohmann::json::array();
     for (const ExportFormat f : exports) {

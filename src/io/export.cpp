@@ -235,6 +235,8 @@ std::string export_text(ExportFormat format, const ExportSource& source) {
   rs.clearance_m = source.clearance_m;
   rs.v_tcp_mm_s = 1000.0 * peak_m_s;
   rs.stops = source.stops;
+  rs.lines = source.lines;
+  rs.tcp = source.tcp;
   RapidProgram program = rapid_program(model, source.path, rs);
   char buf[256];
   std::vector<std::string>& c = program.comments;
@@ -267,6 +269,32 @@ std::string export_text(ExportFormat format, const ExportSource& source) {
   return rapid_module(program);
 }
 
+namespace {
+/// A task report's `tcp` ({position, orientation}); identity when absent.
+Frame tcp_of_report(const nlohmann::json& j, const std::string& file) {
+  Frame tcp;
+  if (!j.contains("tcp")) return tcp;
+  const nlohmann::json& t = j["tcp"];
+  const auto numbers = [&](const char* key, std::size_t count) {
+    if (!t.is_object() || !t.contains(key) || !t[key].is_array() || t[key].size() != count) {
+      throw InputError(file + ": tcp." + key + ": expected " + std::to_string(count) + " numbers");
+    }
+    std::vector<double> v;
+    for (const auto& x : t[key]) {
+      if (!x.is_number()) throw InputError(file + ": tcp." + key + ": expected numbers");
+      v.push_back(x.get<double>());
+    }
+    return v;
+  };
+  const std::vector<double> p = numbers("position", 3), q = numbers("orientation", 4);
+  tcp.origin_m = Vec3(p[0], p[1], p[2]);
+  const Eigen::Quaterniond quat(q[0], q[1], q[2], q[3]);
+  if (std::fabs(quat.norm() - 1.0) > 1e-6) throw InputError(file + ": tcp.orientation: not a unit quaternion");
+  tcp.rotation = quat.normalized().toRotationMatrix();
+  return tcp;
+}
+}  // namespace
+
 PlanReport read_plan_report(const std::string& file) {
   const std::string text = io::read_text_file(file);
   nlohmann::json j;
@@ -298,7 +326,15 @@ PlanReport read_plan_report(const std::string& file) {
       }
       const std::string name = leg.contains("name") && leg["name"].is_string() ? leg["name"].get<std::string>() : "";
       r.stops.push_back({leg["end_index"].get<int>(), name});
+      const int end = leg["end_index"].get<int>();
+      if (leg.contains("approach_start_index") && leg["approach_start_index"].is_number_integer()) {
+        r.lines.push_back({leg["approach_start_index"].get<int>(), end});
+      }
+      if (leg.contains("retreat_end_index") && leg["retreat_end_index"].is_number_integer()) {
+        r.lines.push_back({end, leg["retreat_end_index"].get<int>()});
+      }
     }
+    r.tcp = tcp_of_report(j, file);
   }
   r.document = std::move(j);
   return r;

@@ -9,6 +9,8 @@
 
 #include "apfstar/core/error.hpp"
 #include "apfstar/io/export.hpp"
+#include "apfstar/kinematics/ik_branch.hpp"
+#include "apfstar/kinematics/tcp.hpp"
 #include "apfstar/trajectory/blended_path.hpp"
 #include "csv_table.hpp"
 
@@ -29,6 +31,16 @@ std::string degrees_text(double q_rad, int decimals) {
   std::string s = buf;
   if (s[0] == '-' && s.find_first_not_of("-0.") == std::string::npos) s.erase(0, 1);
   return s;
+}
+
+RapidTarget joint_target(const Joints& q, int waypoint, double clearance_m, std::string name) {
+  RapidTarget t;
+  t.joints_rad = q;
+  t.zone = "fine";
+  t.waypoint = waypoint;
+  t.clearance_m = clearance_m;
+  t.name = std::move(name);
+  return t;
 }
 
 }  // namespace
@@ -82,12 +94,23 @@ RapidProgram rapid_program(const CollisionModel& model, std::span<const Joints> 
     }
     stops[static_cast<std::size_t>(st.waypoint)] = id;
   }
+  // A task's linear moves: each a MoveL from its first waypoint (a target of its own) to its last.
+  std::map<std::size_t, std::size_t> lines;
+  for (const RapidLine& l : settings.lines) {
+    if (l.from < 0 || l.to <= l.from || static_cast<std::size_t>(l.to) >= n) {
+      throw InputError("rapid: a linear move from waypoint " + std::to_string(l.from) + " to " + std::to_string(l.to) +
+                       " is not within the path's " + std::to_string(n));
+    }
+    lines[static_cast<std::size_t>(l.from)] = static_cast<std::size_t>(l.to);
+    for (const int w : {l.from, l.to}) stops.emplace(static_cast<std::size_t>(w), "");  // unnamed: jt_K
+  }
   RapidProgram p;
+  if (!lines.empty()) p.tcp = settings.tcp;
   p.module_name = settings.module_name;
   p.v_tcp_mm_s = settings.v_tcp_mm_s;
   p.comments = settings.comments;
   p.waypoints = static_cast<int>(n);
-  p.targets.push_back({rounded[0], "fine", 0, 0.0, ""});
+  p.targets.push_back(joint_target(rounded[0], 0, 0.0, ""));
   if (stops.count(0)) p.targets[0].name = stops[0];
   {
     const SegmentCheck c = check_segment(model, rounded[0], rounded[0], checks);
@@ -97,6 +120,18 @@ RapidProgram rapid_program(const CollisionModel& model, std::span<const Joints> 
   }
   std::size_t i = 0;
   while (i + 1 < n) {
+    if (const auto line = lines.find(i); line != lines.end()) {
+      // The controller moves the TCP along the line, as the certified samples between do.
+      const std::size_t j = line->second;
+      RapidTarget t = joint_target(rounded[j], static_cast<int>(j), settings.clearance_m, stops[j]);
+      t.linear = true;
+      t.tcp_pose = tcp_pose(model.kinematics(), settings.tcp, path[j]);
+      const Confdata cf = abb_confdata(model.robot(), path[j]);
+      t.confdata = {cf.cf1, cf.cf4, cf.cf6, cf.cfx};
+      p.targets.push_back(t);
+      i = j;
+      continue;
+    }
     bool found = false;
     const auto next_stop = stops.upper_bound(i);
     const std::size_t last = next_stop == stops.end() ? n - 1 : next_stop->first;
@@ -104,7 +139,7 @@ RapidProgram rapid_program(const CollisionModel& model, std::span<const Joints> 
       if (rounded[j] == rounded[i] && j + 1 < n) continue;
       const SegmentCheck c = check_segment(model, rounded[i], rounded[j], checks);
       if (!c.collision_free) continue;
-      p.targets.push_back({rounded[j], "fine", static_cast<int>(j), c.min_clearance_m, ""});
+      p.targets.push_back(joint_target(rounded[j], static_cast<int>(j), c.min_clearance_m, ""));
       if (const auto st = stops.find(j); st != stops.end()) p.targets.back().name = st->second;
       i = j;
       found = true;
@@ -120,7 +155,10 @@ RapidProgram rapid_program(const CollisionModel& model, std::span<const Joints> 
   // Zones of the fly-by targets.
   const ForwardKinematics& fk = model.kinematics();
   for (std::size_t k = 1; k + 1 < p.targets.size(); ++k) {
-    if (!p.targets[k].name.empty()) continue;  // a task's target: a fine point
+    if (!p.targets[k].name.empty() || p.targets[k].linear ||
+        stops.count(static_cast<std::size_t>(p.targets[k].waypoint))) {
+      continue;  // a task's target, or a linear move's end: a fine point
+    }
     if (settings.zone != "auto") {
       p.targets[k].zone = settings.zone;
       continue;
@@ -148,13 +186,37 @@ std::string rapid_module(const RapidProgram& program, int decimals) {
   out << "    CONST speeddata v_apfstar := [" << v << ",500,5000,1000];\n";
   const int width = program.targets.size() > 10 ? (program.targets.size() > 100 ? 3 : 2) : 1;
   auto target_name = [&](std::size_t k) {
-    if (!program.targets[k].name.empty()) return program.targets[k].name;
+    if (!program.targets[k].name.empty()) {
+      return program.targets[k].linear ? "p" + program.targets[k].name.substr(1) : program.targets[k].name;
+    }
+    if (program.targets[k].linear) return "p_" + std::to_string(k);
     char b[32];
     std::snprintf(b, sizeof b, "jt_%0*zu", width, k);
     return std::string(b);
   };
+  const std::string tool = program.tcp ? "t_apfstar" : "tool0";
+  if (program.tcp) {
+    const Eigen::Quaterniond q(program.tcp->rotation);
+    char b[256];
+    std::snprintf(b, sizeof b, "[TRUE,[[%.4f,%.4f,%.4f],[%.9f,%.9f,%.9f,%.9f]],[0.001,[0,0,0.001],[1,0,0,0],0,0,0]]",
+                  1e3 * program.tcp->origin_m.x(), 1e3 * program.tcp->origin_m.y(), 1e3 * program.tcp->origin_m.z(),
+                  q.w(), q.x(), q.y(), q.z());
+    out << "    ! The tool centre point of the scenario; set the tool's load (mass, centre of gravity) before "
+           "running.\n"
+        << "    PERS tooldata t_apfstar := " << b << ";\n";
+  }
   for (std::size_t k = 0; k < program.targets.size(); ++k) {
     const RapidTarget& t = program.targets[k];
+    if (t.linear) {
+      const Eigen::Quaterniond q(t.tcp_pose.rotation);
+      char b[320];
+      std::snprintf(b, sizeof b, "[[%.4f,%.4f,%.4f],[%.9f,%.9f,%.9f,%.9f],[%d,%d,%d,%d],[9E9,9E9,9E9,9E9,9E9,9E9]]",
+                    1e3 * t.tcp_pose.origin_m.x(), 1e3 * t.tcp_pose.origin_m.y(), 1e3 * t.tcp_pose.origin_m.z(), q.w(),
+                    q.x(), q.y(), q.z(), t.confdata[0], t.confdata[1], t.confdata[2], t.confdata[3]);
+      out << "    CONST robtarget " << target_name(k) << " := " << b << "; ! waypoint " << t.waypoint
+          << ", the end of a linear move\n";
+      continue;
+    }
     out << "    CONST jointtarget " << target_name(k) << " := [[";
     for (int j = 0; j < kDof; ++j) out << (j ? "," : "") << degrees_text(t.joints_rad[j], decimals);
     char note[96];
@@ -167,7 +229,9 @@ std::string rapid_module(const RapidProgram& program, int decimals) {
   }
   out << "\n    PROC main()\n";
   for (std::size_t k = 0; k < program.targets.size(); ++k) {
-    out << "        MoveAbsJ " << target_name(k) << "\\NoEOffs, v_apfstar, " << program.targets[k].zone << ", tool0;\n";
+    const std::string move =
+        program.targets[k].linear ? "MoveL " + target_name(k) : "MoveAbsJ " + target_name(k) + "\\NoEOffs";
+    out << "        " << move << ", v_apfstar, " << program.targets[k].zone << ", " << tool << ";\n";
   }
   out << "    ENDPROC\nENDMODULE\n";
   return out.str();
@@ -177,6 +241,10 @@ RapidModuleFile read_rapid_module(const std::string& text, const std::string& na
   RapidModuleFile out;
   std::map<std::string, Joints> targets;
   std::vector<std::string> speeds{"v_apfstar"};
+  std::vector<std::string> tools{"tool0"};
+  std::map<std::string, RapidLinearMove> robtargets;
+  int moves = 0;
+  std::string last_zone;
   std::istringstream in(text);
   std::string line;
   int line_no = 0;
@@ -210,6 +278,38 @@ RapidModuleFile read_rapid_module(const std::string& text, const std::string& na
         const auto eq = code.find(":=");
         if (eq == std::string::npos) fail("expected 'CONST speeddata name := [...];'");
         speeds.push_back(trim(code.substr(16, eq - 16)));
+        continue;
+      }
+      if (code.rfind("PERS tooldata ", 0) == 0) {
+        if (code.find(":=") == std::string::npos || code.back() != ';') fail("expected 'PERS tooldata name := [...];'");
+        tools.push_back(trim(code.substr(14, code.find(":=") - 14)));
+        continue;
+      }
+      if (code.rfind("CONST robtarget ", 0) == 0) {
+        const auto eq = code.find(":=");
+        if (eq == std::string::npos || code.back() != ';') fail("expected 'CONST robtarget name := [...];'");
+        const std::string id = trim(code.substr(16, eq - 16));
+        std::string value = trim(code.substr(eq + 2));
+        value.pop_back();
+        std::string flat;  // the 4 groups' numbers, in order
+        for (const char ch : value) flat += ch == '[' || ch == ']' ? ' ' : ch;
+        std::vector<double> v;
+        for (const std::string& item : split(flat, ',')) {
+          double x = 0;
+          const std::string t = trim(item);
+          if (t == "9E9") continue;
+          if (!io::parse_finite(t, x)) fail("robtarget " + id + ": '" + t + "' is not a number");
+          v.push_back(x);
+        }
+        if (v.size() != 11) fail("robtarget " + id + ": expected [[x,y,z],[q1,q2,q3,q4],[cf1,cf4,cf6,cfx],[9E9 x6]]");
+        RapidLinearMove m;
+        m.name = id;
+        m.position_m = Vec3(v[0], v[1], v[2]) * 1e-3;
+        m.orientation = Eigen::Quaterniond(v[3], v[4], v[5], v[6]);
+        if (std::fabs(m.orientation.norm() - 1.0) > 1e-6) fail("robtarget " + id + ": the quaternion is not unit");
+        for (int c = 0; c < 4; ++c) m.confdata[static_cast<std::size_t>(c)] = static_cast<int>(v[7 + c]);
+        if (robtargets.count(id) || targets.count(id)) fail("robtarget " + id + " declared twice");
+        robtargets[id] = m;
         continue;
       }
       if (code.rfind("CONST jointtarget ", 0) == 0) {
@@ -249,6 +349,22 @@ RapidModuleFile read_rapid_module(const std::string& text, const std::string& na
       state = State::kAfterMain;
       continue;
     }
+    if (code.rfind("MoveL ", 0) == 0 && code.back() == ';') {
+      const std::vector<std::string> args = split(code.substr(6, code.size() - 7), ',');
+      if (args.size() != 4) fail("expected 'MoveL target, speed, zone, tool;'");
+      const auto it = robtargets.find(trim(args[0]));
+      if (it == robtargets.end()) fail("MoveL to '" + trim(args[0]) + "', which is not a declared robtarget");
+      if (std::find(speeds.begin(), speeds.end(), trim(args[1])) == speeds.end())
+        fail("speed data '" + trim(args[1]) + "' is not declared");
+      if (std::find(tools.begin(), tools.end(), trim(args[3])) == tools.end())
+        fail("tool data '" + trim(args[3]) + "' is not declared");
+      RapidLinearMove m = it->second;
+      m.zone = trim(args[2]);
+      m.order = moves++;
+      last_zone = m.zone;
+      out.linear.push_back(m);
+      continue;
+    }
     if (code.rfind("MoveAbsJ ", 0) != 0 || code.back() != ';') fail("expected 'MoveAbsJ target, speed, zone, tool0;'");
     const std::vector<std::string> args = split(code.substr(9, code.size() - 10), ',');
     if (args.size() != 4) fail("expected 'MoveAbsJ target, speed, zone, tool0;'");
@@ -266,13 +382,17 @@ RapidModuleFile read_rapid_module(const std::string& text, const std::string& na
     const bool known_zone = zone == "fine" || std::any_of(rapid_zones().begin(), rapid_zones().end(),
                                                           [&](const RapidZone& z) { return zone == z.name; });
     if (!known_zone) fail("unknown zone data '" + zone + "'");
+    if (std::find(tools.begin(), tools.end(), trim(args[3])) == tools.end())
+      fail("tool data '" + trim(args[3]) + "' is not declared");
     out.targets_rad.push_back(it->second);
     out.zones.push_back(zone);
     out.speeds.push_back(speed);
+    ++moves;
+    last_zone = zone;
   }
   if (state != State::kEnded) throw InputError(name + ": no ENDMODULE");
   if (out.targets_rad.empty()) throw InputError(name + ": PROC main() moves to no target");
-  if (out.zones.back() != "fine") throw InputError(name + ": the last MoveAbsJ must end at a 'fine' point");
+  if (last_zone != "fine") throw InputError(name + ": the last MoveAbsJ must end at a 'fine' point");
   return out;
 }
 

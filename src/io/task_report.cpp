@@ -27,6 +27,8 @@ nlohmann::json task_report_json(const Task& task, const TaskResult& result, cons
     const Confdata cf = abb_confdata(task.model->robot(), leg.goal);
     l["confdata"] = {cf.cf1, cf.cf4, cf.cf6, cf.cfx};
     l["ik_solutions_tried"] = leg.attempts;
+    l["approach_start_index"] = leg.approach_index >= 0 ? nlohmann::json(leg.approach_index) : nullptr;
+    l["retreat_end_index"] = leg.retreat_index >= 0 ? nlohmann::json(leg.retreat_index) : nullptr;
     legs.push_back(std::move(l));
   }
   r["legs"] = std::move(legs);

@@ -148,6 +148,7 @@ TaskResult run_task(const Task& task, const PipelineOptions& options) {
     append(path, r.path);
     const bool ok = r.success();
     if (ok && !target.approach.empty()) {  // the linear approach, certified when the task was made
+      leg.approach_index = static_cast<int>(path.size()) - 1;
       append(raw_path, target.approach[chosen]);
       append(path, target.approach[chosen]);
     }
@@ -179,6 +180,7 @@ TaskResult run_task(const Task& task, const PipelineOptions& options) {
       append(raw_path, target.retreat[chosen]);
       append(path, target.retreat[chosen]);
       current = path.back();
+      out.legs.back().retreat_index = static_cast<int>(path.size()) - 1;
     }
     if (!ok) {
       out.message = "leg " + std::to_string(k) + " to " + target.label + " failed (" + leg.status + ", " +

@@ -3,6 +3,7 @@
 // and the exports of the whole task.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
@@ -81,17 +82,36 @@ TEST(CliTask, ThePickAndPlaceReportsEveryLegAndMeetsEveryTarget) {
   const RapidModuleFile mod = read_rapid_module(test::slurp(dir + "/program.mod"), "program.mod");
   EXPECT_FALSE(mod.targets_rad.empty());
   EXPECT_LT((mod.targets_rad.back() - joints_of(path.back())).norm(), 1e-5);
-  // Every task target is a fine point of its own, named after the target.
+  // Every task target is a fine point of its own: a MoveAbsJ to its joints, or (a linear
+  // approach's end) a MoveL to a robtarget at its TCP pose with the confdata of its joints.
   for (std::size_t k = 0; k < legs.size(); ++k) {
+    SCOPED_TRACE("target " + std::to_string(k));
     const Joints q = joints_of(path.at(legs[k]["end_index"].get<std::size_t>()));
     bool found = false;
     for (std::size_t t = 0; t < mod.targets_rad.size(); ++t) {
       found = found || ((mod.targets_rad[t] - q).norm() < 1e-5 && mod.zones[t] == "fine");
     }
-    EXPECT_TRUE(found) << "target " << k;
+    if (!s.targets[k].approach_m) {
+      EXPECT_TRUE(found);
+      continue;
+    }
+    const Eigen::Isometry3d want = dh_tcp(s.robot, q, *s.tcp);
+    for (const RapidLinearMove& m : mod.linear) {
+      if ((m.position_m - want.translation()).norm() > 1e-6) continue;
+      found = true;
+      EXPECT_LT(Eigen::AngleAxisd(Mat3(m.orientation.toRotationMatrix().transpose() * want.linear())).angle(), 1e-6);
+      EXPECT_EQ(m.zone, "fine");
+      const nlohmann::json& cf = legs[k]["confdata"];
+      for (std::size_t c = 0; c < 4; ++c) EXPECT_EQ(m.confdata[c], cf[c].get<int>());
+      // cf1, cf4, cf6 by hand: the quadrants of joints 1, 4 and 6.
+      EXPECT_EQ(m.confdata[0], static_cast<int>(std::floor(q[0] / (kPi / 2))));
+      EXPECT_EQ(m.confdata[2], static_cast<int>(std::floor(q[5] / (kPi / 2))));
+    }
+    EXPECT_TRUE(found);
   }
   const std::string module_text = test::slurp(dir + "/program.mod");
-  EXPECT_NE(module_text.find("MoveAbsJ t_2_pick\\NoEOffs, v_apfstar, fine"), std::string::npos) << module_text;
+  EXPECT_NE(module_text.find("MoveL p_2_pick, v_apfstar, fine, t_apfstar;"), std::string::npos) << module_text;
+  EXPECT_NE(module_text.find("PERS tooldata t_apfstar := [TRUE,[[0.0000,0.0000,100.0000],"), std::string::npos);
   // The report stands for its scenario: check certifies the whole path from it.
   const auto check = run_apfstar("check " + dir + "/report.json --path " + dir + "/report.json");
   EXPECT_EQ(check.status, 0) << check.out << check.err;

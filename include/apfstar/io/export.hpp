@@ -3,6 +3,7 @@
 // readers of all three, for round trips. Formats and rules: docs/trajectories.md.
 #pragma once
 
+#include <array>
 #include <nlohmann/json.hpp>
 #include <optional>
 #include <span>
@@ -63,6 +64,12 @@ struct RapidStop {
   std::string name;  ///< the task target's name ("" for none): the jointtarget is t_K_NAME
 };
 
+/// A linear move of a task (an approach or retreat, pipeline/linear_move.hpp): the TCP moves in a
+/// straight line from waypoint `from` to waypoint `to`; written as one MoveL to a robtarget.
+struct RapidLine {
+  int from = 0, to = 0;
+};
+
 struct RapidSettings {
   std::string module_name = "apfstar_path";
   /// "auto" (a predefined zone per fly-by target, below), "fine" (stop at every target: every
@@ -79,6 +86,10 @@ struct RapidSettings {
   /// Waypoints kept as fine, named targets (a task's targets, in order); the decimation never
   /// jumps over one.
   std::vector<RapidStop> stops;
+  /// The task's linear moves (their ends are fine targets) and the TCP of their robtargets (the
+  /// module's tooldata t_apfstar); without lines every motion is a MoveAbsJ with tool0.
+  std::vector<RapidLine> lines;
+  Frame tcp;
 };
 
 struct RapidTarget {
@@ -87,6 +98,11 @@ struct RapidTarget {
   int waypoint = 0;                    ///< index of the path waypoint it stands for
   double clearance_m = 0.0;            ///< smallest clearance met certifying the motion into it
   std::string name;                    ///< the jointtarget's name; "" for jt_K
+  /// Reached by MoveL (a linear move's end): the robtarget's TCP pose in the base frame (m) and
+  /// ABB's confdata of the joints there.
+  bool linear = false;
+  Frame tcp_pose;
+  std::array<int, 4> confdata{};
 };
 
 struct RapidProgram {
@@ -94,7 +110,8 @@ struct RapidProgram {
   std::vector<RapidTarget> targets;
   double v_tcp_mm_s = 0.0;
   std::vector<std::string> comments;
-  int waypoints = 0;  ///< of the path it was decimated from
+  int waypoints = 0;         ///< of the path it was decimated from
+  std::optional<Frame> tcp;  ///< the tooldata of a task with linear moves
 };
 
 /// Decimates `path` to few targets: each waypoint is rounded to the written decimals, and greedy
@@ -111,14 +128,26 @@ struct RapidProgram {
                                          const RapidSettings& settings);
 
 /// MODULE ... ENDMODULE: comments, a speeddata, one CONST jointtarget per target (degrees, 9E9 for
-/// the external axes), and PROC main() with one MoveAbsJ per target.
+/// the external axes), and PROC main() with one MoveAbsJ per target; a task's linear moves are a
+/// CONST robtarget each (mm, quaternion, confdata) and a MoveL with PERS tooldata t_apfstar.
 [[nodiscard]] std::string rapid_module(const RapidProgram& program, int decimals = 4);
+
+/// A MoveL of a module: its robtarget as written (position in m).
+struct RapidLinearMove {
+  std::string name;
+  Vec3 position_m = Vec3::Zero();
+  Eigen::Quaterniond orientation = Eigen::Quaterniond::Identity();
+  std::array<int, 4> confdata{};
+  std::string zone;
+  int order = 0;  ///< its place among main()'s moves (MoveAbsJ and MoveL), from 0
+};
 
 struct RapidModuleFile {
   std::string module_name;
   std::vector<Joints> targets_rad;  ///< in the order of main()'s MoveAbsJ
-  std::vector<std::string> zones;
+  std::vector<std::string> zones;   ///< of each MoveAbsJ
   std::vector<std::string> speeds;
+  std::vector<RapidLinearMove> linear;  ///< main()'s MoveL, in order
 };
 /// Reads what rapid_module writes (and checks its structure: MODULE/ENDMODULE, PROC main, every
 /// moved-to target declared, 9E9 external axes, `fine` last); raises InputError naming the line.
@@ -139,6 +168,8 @@ struct ExportSource {
   std::string planner, scenario, report;  ///< for the RAPID module's comments
   std::string zone = "auto";
   std::vector<RapidStop> stops;  ///< a task's targets (RapidSettings::stops)
+  std::vector<RapidLine> lines;  ///< a task's linear moves (RapidSettings::lines)
+  Frame tcp;
 };
 
 [[nodiscard]] std::string export_text(ExportFormat format, const ExportSource& source);
@@ -158,6 +189,8 @@ struct PlanReport {
   std::string scenario;          ///< the scenario file as `plan` was given it
   nlohmann::json document;       ///< the whole report (for scenario_of_report)
   std::vector<RapidStop> stops;  ///< a task's targets: its `legs`' end_index and name
+  std::vector<RapidLine> lines;  ///< its approaches and retreats
+  Frame tcp;                     ///< its `tcp`
 };
 [[nodiscard]] PlanReport read_plan_report(const std::string& file);
 

@@ -77,6 +77,8 @@ struct TaskLeg {
   Joints goal = Joints::Zero();                 ///< the solution planned to
   int branch = -1;                              ///< its IK branch (kinematics/ik_branch.hpp)
   int attempts = 1;                             ///< solutions tried
+  int approach_index = -1;  ///< where the linear approach starts in the path (-1: none); it ends at end_index
+  int retreat_index = -1;   ///< where the target's linear retreat ends (-1: none); it starts at end_index
 };
 
 struct TaskResult {
