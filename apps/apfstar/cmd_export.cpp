@@ -67,6 +67,9 @@ int run(const Options& o) {
   source.scenario = report.scenario;
   source.report = o.report;
   source.zone = o.zone;
+  source.stops = report.stops;
+  source.lines = report.lines;
+  source.tcp = report.tcp;
   const std::string text = export_text(*format, source);
 
   if (out == "-") {

@@ -15,6 +15,7 @@
 #include "apfstar/io/urdf_file.hpp"
 #include "apfstar/registry/planners.hpp"
 #include "scenario_mesh.hpp"
+#include "scenario_targets.hpp"
 #include "yaml_fields.hpp"
 
 namespace apfstar {
@@ -206,7 +207,9 @@ BasePose base_pose(const Field& f) {
 void to_base_frame(Scenario& s, const BasePose& base) {
   const Mat3 r = base.orientation.toRotationMatrix().transpose();
   const Vec3 t = -(r * base.position_m);
-  for (ConfigSpec* c : {&s.start, &s.goal}) {
+  std::vector<ConfigSpec*> configs = {&s.start, &s.goal};
+  for (TargetSpec& target : s.targets) configs.push_back(&target.config);
+  for (ConfigSpec* c : configs) {
     if (c->kind != ConfigSpec::Kind::kPosition) continue;
     c->position_m = r * c->position_m + t;
     if (c->orientation) c->orientation = (base.orientation.conjugate() * *c->orientation).normalized();
@@ -219,8 +222,10 @@ void to_base_frame(Scenario& s, const BasePose& base) {
   }
 }
 
-ToolCapsule tool(const Field& f) {
-  f.only_keys({"length", "radius", "offset"});
+/// The tool's collision capsule; none for a tool that gives only its `tcp`.
+std::optional<ToolCapsule> tool(const Field& f) {
+  f.only_keys({"length", "radius", "offset", "tcp"});
+  if (f.has("tcp") && !f.has("length") && !f.has("radius") && !f.has("offset")) return std::nullopt;
   ToolCapsule t;
   t.length_m = f["length"].positive_length_m();
   t.radius_m = f["radius"].positive_length_m();
@@ -373,7 +378,8 @@ std::string folder_of(const std::string& scenario) {
 Scenario parse_scenario(const std::string& text, const std::string& name, const std::vector<SourceFile>* embedded) {
   const Field root = io::parse_yaml_text(text, name);
   root.only_keys(
-      {"robot", "start", "goal", "obstacles", "floor", "planner", "tool", "kind", "name", "description", "robot_base"});
+      {"robot", "start", "goal", "obstacles", "floor", "planner", "tool", "kind", "name", "description", "targets",
+       "robot_base"});
   Scenario s;
   s.file = name;
   s.sources.push_back({name, text});
@@ -392,7 +398,13 @@ Scenario parse_scenario(const std::string& text, const std::string& name, const 
     s.robot = irb120();
   }
   s.start = config(root["start"]);
-  s.goal = config(root["goal"]);
+  if (root.has("targets")) {
+    io::read_targets(root, s);  // a task (scenario_targets.cpp)
+  } else if (root.has("goal") && root["goal"].has("goal_branch")) {
+    io::read_goal_with_branch(root["goal"], s);
+  } else {
+    s.goal = config(root["goal"]);
+  }
   if (root.has("obstacles")) {
     const Field obs = root["obstacles"];
     const std::size_t n = obs.node().IsNull() ? 0 : obs.size();
@@ -421,7 +433,10 @@ Scenario parse_scenario(const std::string& text, const std::string& name, const 
     s.robot_base = base_pose(root["robot_base"]);
     to_base_frame(s, *s.robot_base);
   }
-  if (root.has("tool")) s.tool = tool(root["tool"]);
+  if (root.has("tool")) {
+    s.tool = tool(root["tool"]);
+    if (root["tool"].has("tcp")) s.tcp = io::read_tcp(root["tool"]["tcp"]);
+  }
   if (root.has("planner")) planner(root["planner"], s.planner);
   if (root.has("kind")) s.kind = root["kind"].text();
   if (root.has("description")) s.description = root["description"].text();

@@ -23,6 +23,21 @@ struct ConfigSpec {
   std::string where;  ///< "FILE: goal (line 3)" for messages
 };
 
+/// One entry of a scenario's `targets:` (a task: the targets in sequence, docs/file-formats.md):
+/// joints, a position or a pose, of the tool centre point when the tool gives one (else the flange).
+struct TargetSpec {
+  ConfigSpec config;
+  std::string name;                ///< optional
+  std::optional<int> goal_branch;  ///< pins the IK branch (0..7, kinematics/ik_branch.hpp)
+  /// `approach: {distance_m}` / `retreat: {distance_m}`: the last (the next leg's first) metres
+  /// move the TCP in a straight line along the tool's z axis (pipeline/linear_move.hpp).
+  std::optional<double> approach_m, retreat_m;
+  int index = 0;  ///< its place in `targets`, from 0
+
+  /// "target 2 ('pick')" (or "target 2"), for messages and reports.
+  [[nodiscard]] std::string label() const;
+};
+
 /// One input file as it was read: its name as opened and its whole text.
 struct SourceFile {
   std::string file;
@@ -44,7 +59,11 @@ struct Scenario {
   std::string robot_name;
   Robot robot;
   ConfigSpec start;
-  ConfigSpec goal;
+  ConfigSpec goal;  ///< for a task, its last target (what a single-goal reader sees)
+  /// A task (`targets:` instead of `goal:`): the targets in order; empty for a single goal.
+  std::vector<TargetSpec> targets;
+  /// The `goal`'s `goal_branch` (a single goal), pinning its IK branch.
+  std::optional<int> goal_branch;
   /// In the file's order, then the floor when `floor` turns it on. The paper's boxes and point
   /// sets are already their bounding spheres (Eq. 3, Welzl).
   std::vector<Obstacle> obstacles;
@@ -52,6 +71,8 @@ struct Scenario {
   std::optional<ToolCapsule> tool;
   /// The robot's base in the cell; none: the base frame is the cell's frame.
   std::optional<BasePose> robot_base;
+  /// The tool centre point in the flange frame (`tool.tcp`); targets and reports speak of it.
+  std::optional<Frame> tcp;
   PlannerSettings planner;
   std::string kind;  ///< optional free label (the scene generator writes its kind)
   std::string description;
