@@ -2,13 +2,16 @@
 # The ablation table of docs/planners.md ("Variants"): `apfstar bench` on the generated bench
 # scenes with the robust method, with each of its departures from the paper switched back to the
 # paper's value alone, and with variant=paper. Measures the planners' own paths (--raw).
-# Usage: scripts/ablation.sh          (COUNT=20 SEED=7 TIME_LIMIT_S=1 BINARY=build/release/apfstar)
+# The budget is in iterations (MAX_ITERATIONS), with a time limit far above it, so that the counts
+# do not depend on the machine's load.
+# Usage: scripts/ablation.sh   (COUNT=20 SEED=7 MAX_ITERATIONS=5000 TIME_LIMIT_S=60 BINARY=build/release/apfstar)
 # Writes out/ablation/<config>/bench.json and prints the markdown table on stdout.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 count="${COUNT:-20}"
 seed="${SEED:-7}"
-limit="${TIME_LIMIT_S:-1}"
+limit="${TIME_LIMIT_S:-60}"
+iterations="${MAX_ITERATIONS:-5000}"
 binary="${BINARY:-build/release/apfstar}"
 out=out/ablation
 mkdir -p "$out"
@@ -34,7 +37,7 @@ if [ "${TABLE_ONLY:-0}" = 1 ]; then configs=(); fi  # re-print the table of the 
 for c in "${configs[@]}"; do
   IFS='|' read -r name planner settings <<<"$c"
   dir="$out/$planner-${name//=/-}"
-  args=()
+  args=(--set "max_iterations=$iterations")
   for kv in $settings; do args+=(--set "$kv"); done
   status=0
   "$binary" bench --count "$count" --seed "$seed" --planners "$planner" --time-limit-s "$limit" --raw --quiet \
@@ -47,12 +50,13 @@ for c in "${configs[@]}"; do
 done
 [ -f "$out/configs.txt.new" ] && mv "$out/configs.txt.new" "$out/configs.txt"
 
-python3 - "$out/configs.txt" "$count" "$seed" "$limit" <<'PY'
+python3 - "$out/configs.txt" "$count" "$seed" "$limit" "$iterations" <<'PY'
 import json, statistics, sys
 configs = [line.rstrip("\n").split("|") for line in open(sys.argv[1], encoding="utf-8")]
-count, seed, limit = sys.argv[2:5]
+count, seed, limit, iterations = sys.argv[2:6]
 kinds = None
-print(f"`scripts/ablation.sh`: `apfstar bench --count {count} --seed {seed} --time-limit-s {limit} --raw`, "
+print(f"`scripts/ablation.sh`: `apfstar bench --count {count} --seed {seed} --time-limit-s {limit} --raw "
+      f"--set max_iterations={iterations}`, "
       "one departure switched at a time (success per kind; over all kinds the median planning time, the "
       "median raw flange path of the successes and the median target error of all runs).\n")
 rows = []
