@@ -238,10 +238,14 @@ PlanResult plan_apf_astar(const Problem& problem) {
         ConnectSearchSettings cs;
         cs.motion = motion_settings(s);
         const std::string failed = std::to_string(failed_escapes) + " failed escape" + (failed_escapes == 1 ? "" : "s");
-        if (connect_search(*problem.model, stuck, problem.goal, cs, rng, budget, r.path)) {
+        // Rooted at the start, not at the minimum: a minimum is often deep in a pocket that the
+        // start's side of the scene avoids; the hybrid's path so far is replaced.
+        std::vector<Joints> fallback = {problem.start};
+        if (connect_search(*problem.model, problem.start, problem.goal, cs, rng, budget, fallback)) {
+          r.path = std::move(fallback);
           return done(PlanStatus::kReached,
                       "reached the goal configuration after " + std::to_string(budget.iterations()) +
-                          " iterations by the bidirectional fallback from a local minimum, after " + failed);
+                          " iterations by the bidirectional fallback from the start, after " + failed);
         }
         return done(detail::budget_status(budget), stuck_text + where() + "; " + escape_summary() + " and the " +
                                                        "bidirectional fallback after " + failed + " ran out of " +

@@ -32,7 +32,9 @@ TEST(ConnectSearch, SolvesEverySeededHardSceneTheOracleSolvesWithACertifiedPath)
     EXPECT_EQ(path.back(), p.goal);
     EXPECT_TRUE(check_path(*p.model, path).collision_free) << trial;
     EXPECT_EQ(test::dense_recheck(*p.model, path), -1) << trial;
-    for (std::size_t k = 1; k < path.size(); ++k) EXPECT_LE((path[k] - path[k - 1]).norm(), 0.25 + 1e-12);
+    for (std::size_t k = 1; k < path.size(); ++k) {
+      EXPECT_LE((path[k] - path[k - 1]).norm(), ConnectSearchSettings{}.step_rad + 1e-12);
+    }
   }
   EXPECT_GE(solvable, 10) << "the draw must give hard, solvable scenes";
 }

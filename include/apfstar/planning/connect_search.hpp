@@ -14,7 +14,7 @@
 namespace apfstar {
 
 struct ConnectSearchSettings {
-  double step_rad = 0.25;  ///< the longest extension step (joint space, Euclidean)
+  double step_rad = 0.5;  ///< the longest extension step (joint space, Euclidean)
   MotionCheckSettings motion;
 };
 
