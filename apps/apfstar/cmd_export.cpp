@@ -61,7 +61,14 @@ int run(const Options& o) {
   source.model = &model;
   source.path = report.path;
   source.timing = report.timing;
-  source.trajectory = plan_trajectory(model, report.path, report.timing).trajectory;
+  std::vector<Joints> stops;  // a task's: the motion stops at every target, as plan's trajectory did
+  for (const RapidStop& st : report.stops) {
+    if (st.waypoint < 0 || static_cast<std::size_t>(st.waypoint) >= report.path.size()) {
+      throw InputError(o.report + ": legs: end_index " + std::to_string(st.waypoint) + " is beyond the path");
+    }
+    stops.push_back(report.path[static_cast<std::size_t>(st.waypoint)]);
+  }
+  source.trajectory = plan_trajectory(model, report.path, report.timing, stops).trajectory;
   source.clearance_m = report.timing.motion.margin_m;
   source.planner = report.planner;
   source.scenario = report.scenario;

@@ -210,7 +210,9 @@ TaskResult run_task(const Task& task, const PipelineOptions& options) {
   whole.limits = joint_limits(model.robot(), whole.timing.speed_scale);
   if (options.time && out.success && whole.success()) {
     const auto t0 = std::chrono::steady_clock::now();
-    whole.trajectory = plan_trajectory(model, whole.path, whole.timing);
+    std::vector<Joints> stops;  // the motion stops at every target
+    for (const TaskLeg& leg : out.legs) stops.push_back(whole.path[static_cast<std::size_t>(leg.end_index)]);
+    whole.trajectory = plan_trajectory(model, whole.path, whole.timing, stops);
     whole.times.trajectory_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   }
   return out;

@@ -337,6 +337,11 @@ Trajectory time_parameterize(const BlendedPath& path, const JointLimits& limits,
 }
 
 TimedPath plan_trajectory(const CollisionModel& model, std::span<const Joints> path, const TimingSettings& settings) {
+  return plan_trajectory(model, path, settings, {});
+}
+
+TimedPath plan_trajectory(const CollisionModel& model, std::span<const Joints> path, const TimingSettings& settings,
+                          std::span<const Joints> stop_at) {
   if (path.size() > kMaxTrajectoryWaypoints) {
     throw InputError("the path has " + std::to_string(path.size()) + " waypoints, more than the limit of " +
                      std::to_string(kMaxTrajectoryWaypoints) + " for a timed trajectory");
@@ -347,6 +352,7 @@ TimedPath plan_trajectory(const CollisionModel& model, std::span<const Joints> p
   TimedPath out;
   for (std::size_t k = 1; k + 1 < poly.size(); ++k) {
     double d = settings.blend_deviation_rad;
+    if (std::find(stop_at.begin(), stop_at.end(), poly[k]) != stop_at.end()) d = 0.0;  // a stop: sharp
     bool ok = false;
     for (int halving = 0; halving <= 6 && d > 0.0; ++halving, d *= 0.5) {
       const PathPiece arc = corner_blend(poly[k - 1], poly[k], poly[k + 1], d);

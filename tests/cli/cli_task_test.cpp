@@ -112,6 +112,10 @@ TEST(CliTask, ThePickAndPlaceReportsEveryLegAndMeetsEveryTarget) {
   const std::string module_text = test::slurp(dir + "/program.mod");
   EXPECT_NE(module_text.find("MoveL p_2_pick, v_apfstar, fine, t_apfstar;"), std::string::npos) << module_text;
   EXPECT_NE(module_text.find("PERS tooldata t_apfstar := [TRUE,[[0.0000,0.0000,100.0000],"), std::string::npos);
+  // export of the report makes the same trajectory, stopping at the same targets.
+  const auto again = run_apfstar("export " + dir + "/report.json --format trajectory-json --out " + dir + "/t.json");
+  ASSERT_EQ(again.status, 0) << again.err;
+  EXPECT_EQ(test::slurp(dir + "/t.json"), test::slurp(dir + "/trajectory.json"));
   // The report stands for its scenario: check certifies the whole path from it.
   const auto check = run_apfstar("check " + dir + "/report.json --path " + dir + "/report.json");
   EXPECT_EQ(check.status, 0) << check.out << check.err;

@@ -5,6 +5,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <random>
 
@@ -103,6 +104,7 @@ TEST(Task, ThePickAndPlaceExampleMeetsEveryTargetOfItsTcp) {
   ASSERT_TRUE(s.tcp);
   const Task task = resolve_task(s);
   const TaskResult r = run_task(task);
+  const CollisionModel& model = *task.model;
   ASSERT_TRUE(r.success) << r.message;
   EXPECT_TRUE(r.whole.success());
   EXPECT_TRUE(r.whole.metrics.collision_free);
@@ -110,6 +112,25 @@ TEST(Task, ThePickAndPlaceExampleMeetsEveryTargetOfItsTcp) {
   EXPECT_TRUE(r.whole.trajectory.has_value());
   expect_targets_met(s, task, r);
   expect_linear_moves(s, task, r);
+  // The trajectory stops at every target: at the sample nearest each target (1 kHz), the joints
+  // are at rest (a cruise through it would be near 1 rad/s).
+  const auto speed_at_targets = [&](const Trajectory& trajectory) {
+    const std::vector<TrajectoryState> samples = trajectory.sample(1000.0);
+    std::vector<double> speeds;
+    for (const TaskLeg& leg : r.legs) {
+      const Joints& q = r.whole.path[static_cast<std::size_t>(leg.end_index)];
+      std::size_t best = 0;
+      for (std::size_t i = 0; i < samples.size(); ++i) {
+        if ((samples[i].position_rad - q).norm() < (samples[best].position_rad - q).norm()) best = i;
+      }
+      speeds.push_back(samples[best].velocity_rad_s.norm());
+    }
+    return speeds;
+  };
+  for (const double v : speed_at_targets(r.whole.trajectory->trajectory)) EXPECT_LT(v, 2e-2);
+  // Without the stops some target is passed at speed: the check above can fail.
+  const std::vector<double> free = speed_at_targets(plan_trajectory(model, r.whole.path, r.whole.timing).trajectory);
+  EXPECT_GT(*std::max_element(free.begin(), free.end()), 0.1);
 }
 
 /// A pose over the robot whose nearest solution (shoulder front) and its wrist flip are blocked at

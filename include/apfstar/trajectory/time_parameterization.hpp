@@ -139,5 +139,10 @@ struct TimedPath {
 /// waypoints is refused (InputError) before any work.
 [[nodiscard]] TimedPath plan_trajectory(const CollisionModel& model, std::span<const Joints> path,
                                         const TimingSettings& settings = {});
+/// The same, stopping at every corner whose configuration is one of `stop_at` (a task's targets,
+/// pipeline/task.hpp): those corners stay sharp. A stop where the path runs straight on (the
+/// joint motion collinear within 1e-9 rad) is passed without stopping, as any straight corner.
+[[nodiscard]] TimedPath plan_trajectory(const CollisionModel& model, std::span<const Joints> path,
+                                        const TimingSettings& settings, std::span<const Joints> stop_at);
 
 }  // namespace apfstar
