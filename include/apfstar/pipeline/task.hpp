@@ -8,7 +8,9 @@
 //     2. plan:   the next leg to its chosen solution with run_pipeline; when the leg fails, its
 //                solution is dropped and step 1 is redone from the leg's start (at most
 //                kMaxBranchAttempts solutions per leg), else the task stops there
-//     3. join:   the legs' paths into one, measured; the trajectory along the whole path
+//     3. join:   the legs' paths into one (with each target's linear approach and retreat,
+//                linear_move.hpp), measured; the trajectory along the whole path, stopping at
+//                every target
 #pragma once
 
 #include <optional>
