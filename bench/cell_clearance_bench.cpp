@@ -25,6 +25,7 @@
 #include "apfstar/registry/planners.hpp"
 #include "bench_support.hpp"
 #include "cpu_time_reporter.hpp"
+#include "fcl_clearance.hpp"
 #include "fcl_shapes.hpp"
 #include "mesh_shapes.hpp"
 
@@ -136,34 +137,10 @@ std::vector<fcl_shapes::FclObject> fcl_cell(const CollisionModel& model) {
 void BM_CellClearance_Fcl(benchmark::State& state) {
   const CollisionModel& model = cell_model();
   const std::vector<Joints> qs = clearance_configurations(state.range(0) != 0);
-  const std::vector<fcl_shapes::FclObject> obstacles = fcl_cell(model);
-  std::vector<fcl::Capsuled> links;
-  for (const ModelCapsule& c : model.capsules()) {
-    links.emplace_back(c.link.radius_m, (c.link.end_m - c.link.start_m).norm());
-  }
-  const fcl::DistanceRequestd request;
+  const bench::FclClearance fcl(model, fcl_cell(model));
   LinkGeometry g;
   std::size_t k = 0;
-  for (auto _ : state) {
-    // The same work as ours: FK, then every link-obstacle and self pair through FCL.
-    model.geometry(qs[k++ & 255], g);
-    double best = std::numeric_limits<double>::infinity();
-    fcl::Transform3d tf[kMaxCapsules];
-    for (std::size_t c = 0; c < model.capsules().size(); ++c) tf[c] = fcl_shapes::capsule_transform(g.capsules[c]);
-    for (const int c : model.obstacle_capsules()) {
-      for (const fcl_shapes::FclObject& o : obstacles) {
-        fcl::DistanceResultd result;
-        fcl::distance(&links[c], tf[c], o.geometry.get(), o.placement, request, result);
-        best = std::min(best, result.min_distance);
-      }
-    }
-    for (const auto& p : model.self_pairs()) {
-      fcl::DistanceResultd result;
-      fcl::distance(&links[p[0]], tf[p[0]], &links[p[1]], tf[p[1]], request, result);
-      best = std::min(best, result.min_distance);
-    }
-    benchmark::DoNotOptimize(best);
-  }
+  for (auto _ : state) benchmark::DoNotOptimize(fcl.clearance_m(qs[k++ & 255], g));
 }
 
 void BM_CellSegment10Deg(benchmark::State& state) {

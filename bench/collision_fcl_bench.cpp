@@ -11,6 +11,7 @@
 
 #include "apfstar/collision/motion_check.hpp"
 #include "cpu_time_reporter.hpp"
+#include "fcl_clearance.hpp"
 #include "fcl_shapes.hpp"
 
 namespace {
@@ -113,39 +114,12 @@ void BM_FkAndPlacement(benchmark::State& state) {
 void BM_FclFullCheck(benchmark::State& state) {
   const Scene s = make_scene(static_cast<int>(state.range(0)));
   const CollisionModel model(irb120(), s.spheres);
-  std::vector<fcl::Sphered> spheres;
-  std::vector<fcl::Transform3d> sphere_tf;
-  for (const Sphere& sp : s.spheres) {
-    spheres.emplace_back(sp.radius_m);
-    sphere_tf.push_back(fcl_shapes::translation(sp.center_m));
-  }
-  std::vector<fcl::Capsuled> links;
-  for (const ModelCapsule& c : model.capsules()) {
-    links.emplace_back(c.link.radius_m, (c.link.end_m - c.link.start_m).norm());
-  }
-  fcl::DistanceRequestd request;
+  std::vector<fcl_shapes::FclObject> spheres;
+  for (const Sphere& sp : s.spheres) spheres.push_back(fcl_shapes::fcl_object(ObstacleShape(sp)));
+  const bench::FclClearance fcl(model, std::move(spheres));
   LinkGeometry g;
   std::size_t k = 0;
-  for (auto _ : state) {
-    // The same work as ours: FK, then every link-obstacle and self pair through FCL.
-    model.geometry(s.configs[k++ & 255], g);
-    double best = std::numeric_limits<double>::infinity();
-    fcl::Transform3d tf[kMaxCapsules];
-    for (std::size_t c = 0; c < model.capsules().size(); ++c) tf[c] = fcl_shapes::capsule_transform(g.capsules[c]);
-    for (const int c : model.obstacle_capsules()) {
-      for (std::size_t o = 0; o < spheres.size(); ++o) {
-        fcl::DistanceResultd result;
-        fcl::distance(&links[c], tf[c], &spheres[o], sphere_tf[o], request, result);
-        best = std::min(best, result.min_distance);
-      }
-    }
-    for (const auto& p : model.self_pairs()) {
-      fcl::DistanceResultd result;
-      fcl::distance(&links[p[0]], tf[p[0]], &links[p[1]], tf[p[1]], request, result);
-      best = std::min(best, result.min_distance);
-    }
-    benchmark::DoNotOptimize(best);
-  }
+  for (auto _ : state) benchmark::DoNotOptimize(fcl.clearance_m(s.configs[k++ & 255], g));
 }
 
 void BM_CertifiedSegment10DegOpenSpace(benchmark::State& state) {

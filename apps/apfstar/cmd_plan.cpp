@@ -17,6 +17,7 @@
 #include "apfstar/registry/planners.hpp"
 #include "apfstar/viewer/view_page.hpp"
 #include "cli.hpp"
+#include "plan_run.hpp"
 
 namespace apfstar::cli {
 namespace {
@@ -68,38 +69,14 @@ int run(const Options& o) {
     if (eq == std::string::npos || eq == 0) throw InputError("--set: expected KEY=VALUE, got '" + kv + "'");
     apply(kv.substr(0, eq), kv.substr(eq + 1), "--set " + kv.substr(0, eq));
   }
-  PipelineOptions options;
-  options.shorten = !o.raw;
-  // A task (targets in sequence, or a TCP) plans leg by leg (pipeline/task.hpp), one move plans
-  // once; both give one problem and one pipeline result for the report, exports and view.
-  Problem problem;
-  PipelineResult result;
-  nlohmann::json report;
-  std::optional<TaskResult> task_result;
-  Frame task_tcp;
-  if (is_task(scenario)) {
-    const Task task = resolve_task(scenario);
-    // The trajectory's sample count is capped (docs/errors.md, E-LIM-13): refused before planning.
-    Joints from = task.start;
-    for (const TaskTarget& t : task.targets) {
-      check_trajectory_size(make_problem(task.model, from, t.candidates.front(), task.settings));
-      from = t.candidates.front();
-    }
-    task_result = run_task(task, options);
-    task_tcp = task.tcp;
-    problem = task_result->problem;
-    result = task_result->whole;
-    report = task_report_json(task, *task_result, o.scenario);
-  } else {
-    problem = resolve_problem(scenario);
-    check_trajectory_size(problem);
-    result = run_pipeline(problem, options);
-    report = report_json(problem, result, o.scenario);
-  }
+  PlanRun run = plan_scenario(scenario, o.scenario, overrides, !o.raw);
+  const Problem& problem = run.problem;
+  const PipelineResult& result = run.result;
+  const std::optional<TaskResult>& task_result = run.task;
   const PathMetrics& metrics = result.metrics;
   const PathMetrics& raw_metrics = result.raw;
-  add_scenario_sources(report, scenario, overrides);
-  const bool success = result.success() && (!task_result || task_result->success);
+  nlohmann::json& report = run.report;
+  const bool success = run.success;
   const std::optional<TimedPath>& timed = result.trajectory;
   const TimingSettings& timing = result.timing;
   // Exports beside the report (computed before anything is written: a failure writes nothing).
@@ -112,7 +89,7 @@ int run(const Options& o) {
         if (leg.approach_index >= 0) source.lines.push_back({leg.approach_index, leg.end_index});
         if (leg.retreat_index >= 0) source.lines.push_back({leg.end_index, leg.retreat_index});
       }
-      source.tcp = task_tcp;
+      source.tcp = run.tcp;
     }
     nlohmann::json names = nlohmann::json::array();
     for (const ExportFormat f : exports) {

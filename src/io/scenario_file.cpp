@@ -377,9 +377,8 @@ std::string folder_of(const std::string& scenario) {
 
 Scenario parse_scenario(const std::string& text, const std::string& name, const std::vector<SourceFile>* embedded) {
   const Field root = io::parse_yaml_text(text, name);
-  root.only_keys(
-      {"robot", "start", "goal", "obstacles", "floor", "planner", "tool", "kind", "name", "description", "targets",
-       "robot_base"});
+  root.only_keys({"robot", "start", "goal", "obstacles", "floor", "planner", "tool", "kind", "name", "description",
+                  "targets", "robot_base"});
   Scenario s;
   s.file = name;
   s.sources.push_back({name, text});

@@ -20,19 +20,6 @@ constexpr std::size_t kMaxTargets = 1000;
 /// The longest approach or retreat (m).
 constexpr double kMaxLinearMoveM = 0.5;
 
-/// [w, x, y, z] of length 1 within 1e-6 (as every orientation of a scenario), normalised.
-Eigen::Quaterniond unit_orientation(const Field& o) {
-  const auto q = o.vector<4>();
-  if (q.norm() < 1e-9) o.fail("the quaternion [w, x, y, z] has zero length");
-  if (std::fabs(q.norm() - 1.0) > 1e-6) {
-    std::ostringstream m;
-    m.precision(9);
-    m << "the quaternion [w, x, y, z] has length " << q.norm() << ", not 1: give a unit quaternion (within 1e-6)";
-    o.fail(m.str());
-  }
-  return Eigen::Quaterniond(q[0], q[1], q[2], q[3]).normalized();
-}
-
 TargetSpec target(const Field& f, int index) {
   f.require_map();
   TargetSpec t;
@@ -62,7 +49,7 @@ TargetSpec target(const Field& f, int index) {
     } else {
       c.kind = ConfigSpec::Kind::kPosition;
       c.position_m = f["position"].point_m();
-      if (f.has("orientation")) c.orientation = unit_orientation(f["orientation"]);
+      if (f.has("orientation")) c.orientation = unit_quaternion(f["orientation"]);
     }
     if (f.has("goal_branch")) {
       if (!f.has("position")) f["goal_branch"].fail("'goal_branch' goes with 'position' only (joints are one branch)");
@@ -115,7 +102,7 @@ Frame read_tcp(const Field& f) {
   f.only_keys({"position", "orientation"});
   Frame tcp;
   if (f.has("position")) tcp.origin_m = f["position"].point_m();
-  if (f.has("orientation")) tcp.rotation = unit_orientation(f["orientation"]).toRotationMatrix();
+  if (f.has("orientation")) tcp.rotation = unit_quaternion(f["orientation"]).toRotationMatrix();
   if (tcp.origin_m.norm() > kMaxTcpOffsetM) {
     std::ostringstream m;
     m << "the tool centre point is " << tcp.origin_m.norm() << " m from the flange, more than the bound of "

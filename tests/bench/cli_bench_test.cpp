@@ -18,8 +18,9 @@ TEST(CliScenes, WritesCountFilesPerKind) {
   ASSERT_EQ(r.status, 0) << r.err;
   int files = 0;
   for (const auto& e : fs::directory_iterator(dir)) files += e.path().extension() == ".yaml";
-  EXPECT_EQ(files, 10);
+  EXPECT_EQ(files, 12);  // 2 of each of the 6 kinds
   EXPECT_TRUE(fs::exists(dir + "/near-goal-001.yaml"));
+  EXPECT_NE(slurp(dir + "/cell-001.yaml").find("kind: cell"), std::string::npos);
   EXPECT_NE(slurp(dir + "/trap-000.yaml").find("kind: trap"), std::string::npos);
   // The same seed writes the same files.
   const std::string again = temp_dir("scenes_again");
