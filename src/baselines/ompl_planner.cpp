@@ -25,6 +25,7 @@
 #include <sstream>
 
 #include "apfstar/collision/motion_check.hpp"
+#include "apfstar/core/number_text.hpp"
 #include "apfstar/planning/path_verdict.hpp"
 
 namespace apfstar {
@@ -33,12 +34,7 @@ namespace {
 namespace ob = ompl::base;
 namespace og = ompl::geometric;
 
-std::string num(double v) {
-  std::ostringstream s;
-  s.precision(3);
-  s << v;
-  return s.str();
-}
+std::string num(double v) { return number_text(v, 3); }
 
 Joints to_joints(const ob::State* state) {
   const auto* s = state->as<ob::RealVectorStateSpace::StateType>();

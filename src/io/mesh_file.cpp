@@ -17,22 +17,16 @@
 #include <vector>
 
 #include "apfstar/core/error.hpp"
+#include "apfstar/core/number_text.hpp"
 
 namespace apfstar {
 namespace {
 
 std::string mib(std::uintmax_t bytes) {
-  std::ostringstream s;
-  s.precision(3);
-  s << static_cast<double>(bytes) / (1024.0 * 1024.0) << " MiB";
-  return s.str();
+  return number_text(static_cast<double>(bytes) / (1024.0 * 1024.0), 3) + " MiB";
 }
 
-std::string number(double x) {
-  std::ostringstream s;
-  s << x;
-  return s.str();
-}
+std::string number(double x) { return number_text(x); }
 
 /// The file's bytes, refused before reading when over the cap (a pipe reports no size: counted).
 std::string read_bytes(const std::string& path) {

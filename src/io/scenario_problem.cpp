@@ -3,18 +3,14 @@
 #include <sstream>
 
 #include "apfstar/core/error.hpp"
+#include "apfstar/core/number_text.hpp"
 #include "apfstar/kinematics/inverse.hpp"
 #include "apfstar/kinematics/tcp.hpp"
 
 namespace apfstar {
 namespace {
 
-std::string fmt(double v) {
-  std::ostringstream s;
-  s.precision(4);
-  s << v;
-  return s.str();
-}
+std::string fmt(double v) { return number_text(v, 4); }
 
 std::string describe_joints_outside(const Robot& robot, const Joints& q, int i) {
   const DhJoint& j = robot.joints[i];

@@ -4,6 +4,7 @@
 #include <sstream>
 
 #include "apfstar/core/error.hpp"
+#include "apfstar/core/number_text.hpp"
 #include "apfstar/kinematics/ik_branch.hpp"
 #include "apfstar/kinematics/inverse.hpp"
 #include "apfstar/kinematics/tcp.hpp"
@@ -12,12 +13,7 @@
 namespace apfstar {
 namespace {
 
-std::string fmt(double v) {
-  std::ostringstream s;
-  s.precision(4);
-  s << v;
-  return s.str();
-}
+std::string fmt(double v) { return number_text(v, 4); }
 
 /// Every IK solution of a spec (of the TCP), closest to `reference` first.
 std::vector<Joints> solutions(const Robot& robot, const Frame& tcp, const ConfigSpec& spec, const Joints& reference) {

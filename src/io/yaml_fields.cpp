@@ -11,6 +11,8 @@
 #include <unordered_map>
 #include <utility>
 
+#include "apfstar/core/number_text.hpp"
+
 namespace apfstar::io {
 
 std::string Field::where() const {
@@ -164,10 +166,7 @@ std::vector<double> Field::numbers(std::size_t expected_count) const {
 
 namespace {
 std::string mib(std::uintmax_t bytes) {
-  std::ostringstream s;
-  s.precision(3);
-  s << static_cast<double>(bytes) / (1024.0 * 1024.0) << " MiB";
-  return s.str();
+  return number_text(static_cast<double>(bytes) / (1024.0 * 1024.0), 3) + " MiB";
 }
 }  // namespace
 

@@ -4,17 +4,13 @@
 #include <sstream>
 
 #include "apfstar/collision/motion_check.hpp"
+#include "apfstar/core/number_text.hpp"
 #include "apfstar/kinematics/tcp.hpp"
 
 namespace apfstar {
 namespace {
 
-std::string fmt(double v) {
-  std::ostringstream s;
-  s.precision(4);
-  s << v;
-  return s.str();
-}
+std::string fmt(double v) { return number_text(v, 4); }
 
 }  // namespace
 

@@ -6,6 +6,7 @@
 #include <sstream>
 #include <string>
 
+#include "apfstar/core/number_text.hpp"
 #include "apfstar/planning/budget.hpp"
 #include "apfstar/planning/problem.hpp"
 #include "apfstar/planning/result.hpp"
@@ -13,12 +14,7 @@
 namespace apfstar::detail {
 
 /// A number for a message: 3 significant digits ("0.123", "1.35e-07").
-inline std::string num(double v) {
-  std::ostringstream s;
-  s.precision(3);
-  s << v;
-  return s.str();
-}
+inline std::string num(double v) { return number_text(v, 3); }
 
 /// "after 123 iterations at 0.12 m from the target"
 inline std::string where_text(std::int64_t iterations, double distance_m) {
