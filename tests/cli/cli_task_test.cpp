@@ -180,7 +180,9 @@ TEST(CliTask, FkAndIkSpeakOfTheTcp) {
   ASSERT_EQ(ikp.status, 0) << ikp.err;
   Frame down;
   down.origin_m = Vec3(0, 0, 0.1);
-  for (const auto& s : nlohmann::json::parse(ikp.out)["solutions"]) {
+  // The parsed answer is kept: a range over a temporary's member would outlive the temporary.
+  const nlohmann::json position_answer = nlohmann::json::parse(ikp.out);
+  for (const auto& s : position_answer["solutions"]) {
     EXPECT_LT((dh_tcp(robot, joints_of(s), down).translation() - Vec3(0.35, 0.1, 0.3)).norm(), 1e-9);
   }
 }
