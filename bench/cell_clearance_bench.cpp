@@ -117,15 +117,7 @@ void BM_CellClearance_Ours(benchmark::State& state) {
 std::vector<fcl_shapes::FclObject> fcl_cell(const CollisionModel& model) {
   std::vector<fcl_shapes::FclObject> out;
   for (const Obstacle& o : model.obstacles()) {
-    if (const auto* mesh = std::get_if<MeshShape>(&o.shape)) {
-      auto bvh = std::make_shared<fcl::BVHModel<fcl::OBBRSSd>>();
-      std::vector<fcl::Triangle> tris;
-      for (const auto& t : mesh->mesh->mesh().triangles) tris.emplace_back(t[0], t[1], t[2]);
-      bvh->beginModel();
-      bvh->addSubModel(mesh->mesh->mesh().vertices_m, tris);
-      bvh->endModel();
-      out.push_back({bvh, fcl::Transform3d::Identity()});
-    } else if (std::holds_alternative<HalfSpace>(o.shape)) {
+    if (std::holds_alternative<HalfSpace>(o.shape)) {
       out.push_back({std::make_shared<fcl::Boxd>(10.0, 10.0, 1.0), fcl_shapes::translation({0, 0, -0.5})});
     } else {
       out.push_back(fcl_shapes::fcl_object(o.shape));

@@ -48,13 +48,7 @@ struct Scene {
 };
 
 std::shared_ptr<fcl::CollisionObjectd> fcl_mesh(const apfstar::TriangleMesh& m) {
-  auto model = std::make_shared<fcl::BVHModel<fcl::OBBRSSd>>();
-  std::vector<fcl::Triangle> tris;
-  for (const auto& t : m.triangles) tris.emplace_back(t[0], t[1], t[2]);
-  model->beginModel();
-  model->addSubModel(m.vertices_m, tris);
-  model->endModel();
-  return std::make_shared<fcl::CollisionObjectd>(model, fcl::Transform3d::Identity());
+  return std::make_shared<fcl::CollisionObjectd>(apfstar::fcl_shapes::fcl_mesh(m), fcl::Transform3d::Identity());
 }
 
 template <class Keep>

@@ -6,6 +6,7 @@
 
 #include <memory>
 #include <variant>
+#include <vector>
 
 #include "apfstar/geometry/obstacle.hpp"
 #include "apfstar/geometry/shapes.hpp"
@@ -43,7 +44,19 @@ struct FclObject {
   fcl::Transform3d placement = fcl::Transform3d::Identity();
 };
 
+/// A triangle mesh as FCL's bounding-volume hierarchy of oriented boxes and swept spheres.
+inline std::shared_ptr<fcl::BVHModel<fcl::OBBRSSd>> fcl_mesh(const TriangleMesh& m) {
+  auto model = std::make_shared<fcl::BVHModel<fcl::OBBRSSd>>();
+  std::vector<fcl::Triangle> tris;
+  for (const auto& t : m.triangles) tris.emplace_back(t[0], t[1], t[2]);
+  model->beginModel();
+  model->addSubModel(m.vertices_m, tris);
+  model->endModel();
+  return model;
+}
+
 inline FclObject fcl_object(const ObstacleShape& shape) {
+  if (const auto* m = std::get_if<MeshShape>(&shape)) return {fcl_mesh(m->mesh->mesh()), fcl::Transform3d::Identity()};
   if (const auto* s = std::get_if<Sphere>(&shape))
     return {std::make_shared<fcl::Sphered>(s->radius_m), translation(s->center_m)};
   if (const auto* b = std::get_if<Cuboid>(&shape)) {

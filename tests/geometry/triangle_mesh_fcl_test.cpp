@@ -35,15 +35,7 @@ using test::scaled;
 constexpr double kFclGjkTol = 1e-9;  // FCL's GJK on capsule-triangle (measured worst ~2e-11 m, printed)
 constexpr double kMargin = 1e-9;
 
-std::shared_ptr<fcl::BVHModel<fcl::OBBRSSd>> fcl_mesh(const TriangleMesh& m) {
-  auto model = std::make_shared<fcl::BVHModel<fcl::OBBRSSd>>();
-  std::vector<fcl::Triangle> tris;
-  for (const auto& t : m.triangles) tris.emplace_back(t[0], t[1], t[2]);
-  model->beginModel();
-  model->addSubModel(m.vertices_m, tris);
-  model->endModel();
-  return model;
-}
+using fcl_shapes::fcl_mesh;
 
 double fcl_distance(const fcl::CollisionObjectd& capsule, const fcl::CollisionObjectd& mesh, fcl::GJKSolverType s) {
   fcl::DistanceRequestd request;
